@@ -1,0 +1,42 @@
+# habi-zoo: `make demo` and `make test` set everything up on a fresh machine.
+VENV      ?= .venv
+PY        := $(VENV)/bin/python
+STAMP     := $(VENV)/.installed
+DEMO_DATA ?= $(CURDIR)/.demo-datasets
+SYSTEM_PACKAGES := libegl1 libgl1-mesa-dri
+export MUJOCO_GL ?= egl
+export OMP_NUM_THREADS ?= 1
+
+.PHONY: install system-deps test lint demo clean
+
+install: system-deps $(STAMP)
+
+# Debian packages for headless MuJoCo rendering (EGL), installed only when missing.
+system-deps:
+	@if ! dpkg -s $(SYSTEM_PACKAGES) >/dev/null 2>&1; then \
+		SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
+		echo "installing $(SYSTEM_PACKAGES)"; \
+		$$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $(SYSTEM_PACKAGES); \
+	fi
+
+# Re-runs only when pyproject.toml changes; torch==2.13.0 is pinned so pip takes the CPU build.
+$(STAMP): pyproject.toml
+	@test -x $(PY) || python3 -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -e ".[dev]"
+	@touch $(STAMP)
+
+test: install
+	$(PY) -m pytest
+
+lint: install
+	$(PY) -m ruff check habi_zoo tests
+	$(PY) -m mypy
+
+# For now: regenerate a small maze2d dataset (20k of the recipe's 1M steps) and summarize it.
+demo: install
+	MINARI_DATASETS_PATH=$(DEMO_DATA) $(VENV)/bin/habi-zoo datasets generate maze2d-umaze \
+		--steps 20000 --overwrite
+
+clean:
+	rm -rf $(VENV) $(DEMO_DATA) .pytest_cache .mypy_cache .ruff_cache

@@ -1,0 +1,132 @@
+"""``habi-zoo datasets {list,info,generate,sample}``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+
+from habi_zoo.data.minari_io import (
+    DatasetCorruptError,
+    DatasetNotFoundError,
+    datasets_root,
+    is_local,
+    list_local_ids,
+)
+from habi_zoo.data.tasks import TASKS, UnknownTaskError, get_task
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(float(text))  # accept 1e6
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from None
+    if value < 1 or value != float(text):
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+    return value
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="habi-zoo datasets", description="Task datasets: list, inspect, regenerate.")
+    sub = parser.add_subparsers(dest="action", required=True)
+    sub.add_parser("list", help="every task with the status of its official and regenerated datasets")
+    info = sub.add_parser("info", help="summary of a task's (or dataset id's) dataset")
+    info.add_argument("name", help="task name (e.g. maze2d-umaze) or Minari dataset id")
+    info.add_argument("--json", action="store_true", help="print the summary as JSON")
+    gen = sub.add_parser("generate", help="regenerate a task's dataset with its recipe")
+    gen.add_argument("task", help="task name, e.g. maze2d-umaze")
+    gen.add_argument("--steps", type=_positive_int, default=None, help="environment steps (default: the recipe's 1M)")
+    gen.add_argument("--seed", type=int, default=None, help="seed (default: the recipe's, 123 for pointmaze)")
+    gen.add_argument("--ref-episodes", type=_positive_int, default=100,
+                     help="episodes for each reference score (default 100)")
+    gen.add_argument("--overwrite", action="store_true", help="replace an existing dataset once the new one is done")
+    gen.add_argument("--no-progress", action="store_true", help="no progress bar")
+    sample = sub.add_parser("sample", help="collect a small dataset in a task's real env with random actions "
+                                           "(for tests; never stored under an official or regenerated id)")
+    sample.add_argument("task")
+    sample.add_argument("--steps", type=_positive_int, default=1000)
+    sample.add_argument("--seed", type=int, default=0)
+    sample.add_argument("--id", dest="dataset_id", default=None, help="dataset id (default habi-zoo-sample/...)")
+    return parser
+
+
+def _cmd_list() -> int:
+    print(f"datasets folder: {datasets_root()}")
+    rows = [("task", "official dataset", "regenerated dataset", "status")]
+    for task in TASKS.values():
+        official = f"{task.official_id} [{'on disk' if is_local(task.official_id) else 'absent'}]" \
+            if task.official_id else "-"
+        regen = f"{task.regenerated_id} [{'on disk' if is_local(task.regenerated_id) else 'not generated'}]" \
+            if task.regenerated_id else "-"
+        rows.append((task.name, official, regen, task.data_status))
+    widths = [max(len(r[i]) for r in rows) for i in range(3)]
+    for row in rows:
+        print("  ".join(cell.ljust(w) for cell, w in zip(row[:3], widths, strict=True)) + "  " + row[3])
+    known = {i for t in TASKS.values() for i in (t.official_id, t.regenerated_id) if i}
+    others = [i for i in list_local_ids() if i not in known]
+    if others:
+        print("\nother datasets on disk: " + ", ".join(others))
+    return 0
+
+
+def _cmd_info(name: str, as_json: bool) -> int:
+    from habi_zoo.data.dataset import load_dataset
+
+    summary = load_dataset(name, progress=sys.stderr.isatty()).summary()
+    if as_json:
+        print(json.dumps(summary, indent=2))
+    else:
+        width = max(len(k) for k in summary)
+        for key, value in summary.items():
+            print(f"{key.ljust(width)}  {value}")
+    return 0
+
+
+def _cmd_generate(args: argparse.Namespace) -> int:
+    from habi_zoo.data.generate.staging import remove_stale_staging
+
+    task = get_task(args.task)
+    if task.family != "maze2d":
+        reason = task.data_status if not task.regenerable else "its generator is not part of this release yet"
+        print(f"error: cannot generate {task.name!r}: {reason}", file=sys.stderr)
+        return 2
+    from habi_zoo.data.generate.pointmaze import PointMazeRecipe, generate_pointmaze
+
+    remove_stale_staging()
+    recipe = PointMazeRecipe(ref_episodes=args.ref_episodes)
+    overrides = {k: v for k, v in (("steps", args.steps), ("seed", args.seed)) if v is not None}
+    recipe = PointMazeRecipe(**{**recipe.__dict__, **overrides})
+    dataset_id = generate_pointmaze(task.name, recipe, progress=not args.no_progress, overwrite=args.overwrite)
+    print(f"wrote {dataset_id} to {datasets_root() / dataset_id}")
+    return _cmd_info(dataset_id, as_json=False)
+
+
+def _cmd_sample(args: argparse.Namespace) -> int:
+    from habi_zoo.data.generate.sample import collect_sample_dataset
+
+    dataset_id = collect_sample_dataset(args.task, args.steps, seed=args.seed, dataset_id=args.dataset_id)
+    print(f"wrote {dataset_id} to {datasets_root() / dataset_id}")
+    return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        if args.action == "list":
+            return _cmd_list()
+        if args.action == "info":
+            return _cmd_info(args.name, args.json)
+        if args.action == "generate":
+            return _cmd_generate(args)
+        return _cmd_sample(args)
+    except (UnknownTaskError, DatasetNotFoundError, DatasetCorruptError, FileExistsError, ValueError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("interrupted: nothing was written under the dataset id", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,41 @@
+"""``habi-zoo <command>``: one console script dispatching to the zoo's commands."""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable, Sequence
+
+from habi_zoo import __version__
+
+
+def _commands() -> dict[str, Callable[[Sequence[str] | None], int]]:
+    from habi_zoo.cli import datasets
+
+    return {"datasets": datasets.main}
+
+
+USAGE = """usage: habi-zoo <command> [options]
+
+commands:
+  datasets   list, inspect and regenerate the task datasets (habi-zoo datasets --help)
+
+habi-zoo {version}"""
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = list(sys.argv[1:] if argv is None else argv)
+    if not args or args[0] in ("-h", "--help"):
+        print(USAGE.format(version=__version__))
+        return 0 if args else 2
+    if args[0] == "--version":
+        print(__version__)
+        return 0
+    commands = _commands()
+    if args[0] not in commands:
+        print(f"habi-zoo: unknown command {args[0]!r}; choose from: {', '.join(commands)}", file=sys.stderr)
+        return 2
+    return commands[args[0]](args[1:])
+
+
+if __name__ == "__main__":
+    sys.exit(main())

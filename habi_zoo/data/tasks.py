@@ -1,0 +1,273 @@
+"""The task table: every task of the Habi paper's tables and how habi-zoo gets its data.
+
+A task is the paper's name for a (dataset, evaluation environment) pair, e.g. ``maze2d-umaze``.
+Each entry records the official Minari dataset id, the id of the dataset habi-zoo regenerates
+where that can be done faithfully, the evaluation environment (id, kwargs, horizon), the
+observation keys a policy sees, and where the reference scores for normalization come from.
+"""
+
+from __future__ import annotations
+
+import difflib
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any
+
+# Single-goal maps of Minari's pointmaze eval envs ("g" marks the one goal cell).
+_G = "g"
+POINTMAZE_EVAL_MAPS: dict[str, list[list[int | str]]] = {
+    "umaze": [
+        [1, 1, 1, 1, 1],
+        [1, _G, 0, 0, 1],
+        [1, 1, 1, 0, 1],
+        [1, 0, 0, 0, 1],
+        [1, 1, 1, 1, 1],
+    ],
+    "medium": [
+        [1, 1, 1, 1, 1, 1, 1, 1],
+        [1, 0, 0, 1, 1, 0, 0, 1],
+        [1, 0, 0, 1, 0, 0, 0, 1],
+        [1, 1, 0, 0, 0, 1, 1, 1],
+        [1, 0, 0, 1, 0, 0, 0, 1],
+        [1, 0, 1, 0, 0, 1, 0, 1],
+        [1, 0, 0, 0, 1, 0, _G, 1],
+        [1, 1, 1, 1, 1, 1, 1, 1],
+    ],
+    "large": [
+        [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1],
+        [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 1],
+        [1, 0, 1, 1, 0, 1, 0, 1, 0, 1, 0, 1],
+        [1, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1],
+        [1, 0, 1, 1, 1, 1, 0, 1, 1, 1, 0, 1],
+        [1, 0, 0, 1, 0, 1, 0, 0, 0, 0, 0, 1],
+        [1, 1, 0, 1, 0, 1, 0, 1, 0, 1, 1, 1],
+        [1, 0, 0, 1, 0, 0, 0, 1, 0, _G, 0, 1],
+        [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1],
+    ],
+}
+
+
+@dataclass(frozen=True)
+class ReferenceScores:
+    """Where a task's normalization scores come from, and the published values if any."""
+
+    source: str
+    """Plain-language origin of ref_min/ref_max."""
+    published_min: float | None = None
+    published_max: float | None = None
+
+
+@dataclass(frozen=True)
+class Task:
+    """One task of the paper's tables."""
+
+    name: str
+    family: str
+    """One of ``maze2d``, ``locomotion``, ``kitchen``, ``antmaze``."""
+    official_id: str | None
+    """Minari id of the D4RL-equivalent dataset, or None when Minari publishes none."""
+    regenerated_id: str | None
+    """Id of the dataset habi-zoo regenerates faithfully, or None when that is impossible here."""
+    eval_env_id: str
+    eval_env_kwargs: MappingProxyType[str, Any]
+    horizon: int
+    """Episode length of the evaluation env (max_episode_steps)."""
+    obs_keys: tuple[str, ...] | None
+    """Keys of a Dict observation, in the order they are flattened; None for Box observations."""
+    reference_scores: ReferenceScores
+    data_env_kwargs: MappingProxyType[str, Any] = field(default_factory=lambda: MappingProxyType({}))
+    """Kwargs of the env the data was collected in (used by the sample-dataset collector)."""
+    data_status: str = ""
+    """What can be had here: regenerated, or why not."""
+
+    @property
+    def regenerable(self) -> bool:
+        return self.regenerated_id is not None
+
+    def generate_command(self) -> str:
+        return f"habi-zoo datasets generate {self.name}"
+
+    def download_command(self) -> str | None:
+        return f"minari download {self.official_id}" if self.official_id else None
+
+
+def _frozen(kwargs: dict[str, Any]) -> MappingProxyType[str, Any]:
+    return MappingProxyType(dict(kwargs))
+
+
+def _maze2d_tasks() -> list[Task]:
+    # Minari's published reference scores for D4RL/pointmaze/*-v2 (100 episodes each).
+    published = {"umaze": (13.49, 218.70), "medium": (17.66, 361.05), "large": (3.55, 462.26)}
+    horizons = {"umaze": 300, "medium": 600, "large": 800}
+    env_ids = {"umaze": "PointMaze_UMaze-v3", "medium": "PointMaze_Medium-v3", "large": "PointMaze_Large-v3"}
+    tasks = []
+    for maze, (ref_min, ref_max) in published.items():
+        tasks.append(
+            Task(
+                name=f"maze2d-{maze}",
+                family="maze2d",
+                official_id=f"D4RL/pointmaze/{maze}-v2",
+                regenerated_id=f"habi-zoo/pointmaze/{maze}-v2",
+                eval_env_id=env_ids[maze],
+                eval_env_kwargs=_frozen(
+                    {
+                        "maze_map": POINTMAZE_EVAL_MAPS[maze],
+                        "continuing_task": True,
+                        "reset_target": False,
+                        "max_episode_steps": horizons[maze],
+                    }
+                ),
+                horizon=horizons[maze],
+                obs_keys=("observation", "desired_goal"),
+                reference_scores=ReferenceScores(
+                    "dataset metadata: random policy (min) and the noiseless waypoint controller (max), "
+                    "100 episodes each in the eval env",
+                    ref_min,
+                    ref_max,
+                ),
+                data_env_kwargs=_frozen(
+                    {"continuing_task": True, "reset_target": True, "max_episode_steps": 1_000_000}
+                ),
+                data_status="regenerated here with Minari's recipe (DFS waypoint controller, 1M steps)",
+            )
+        )
+    return tasks
+
+
+# D4RL's reference scores (d4rl/infos.py) for the v2 locomotion datasets.
+_D4RL_LOCOMOTION_REFS = {
+    "hopper": (-20.272305, 3234.3),
+    "halfcheetah": (-280.178953, 12135.0),
+    "walker2d": (1.629008, 4592.3),
+}
+_LOCOMOTION_ENVS = {"hopper": "Hopper-v5", "halfcheetah": "HalfCheetah-v5", "walker2d": "Walker2d-v5"}
+
+
+def _locomotion_tasks() -> list[Task]:
+    tasks = []
+    for env, (ref_min, ref_max) in _D4RL_LOCOMOTION_REFS.items():
+        for level in ("medium", "medium-replay", "medium-expert"):
+            tasks.append(
+                Task(
+                    name=f"{env}-{level}",
+                    family="locomotion",
+                    # Minari's mujoco/<env>/medium-v0 comes from a different, stronger policy than
+                    # D4RL's, and Minari has no medium-replay or medium-expert: no official twin.
+                    official_id=None,
+                    regenerated_id=f"habi-zoo/{env}/{level}-v0",
+                    eval_env_id=_LOCOMOTION_ENVS[env],
+                    eval_env_kwargs=_frozen({"max_episode_steps": 1000}),
+                    horizon=1000,
+                    obs_keys=None,
+                    reference_scores=ReferenceScores(
+                        "D4RL's reference scores (d4rl/infos.py), stored in the regenerated dataset",
+                        ref_min,
+                        ref_max,
+                    ),
+                    data_status="to be regenerated by D4RL's procedure (SAC medium, replay buffer, "
+                    "medium + TQC expert) on the -v5 env",
+                )
+            )
+    return tasks
+
+
+_KITCHEN_TASKS = {
+    "complete": (["microwave", "kettle", "light switch", "slide cabinet"], 280),
+    "partial": (["microwave", "kettle", "light switch", "slide cabinet"], 450),
+    "mixed": (["microwave", "kettle", "bottom burner", "light switch"], 450),
+}
+
+
+def _kitchen_tasks() -> list[Task]:
+    tasks = []
+    for level, (subtasks, horizon) in _KITCHEN_TASKS.items():
+        tasks.append(
+            Task(
+                name=f"kitchen-{level}",
+                family="kitchen",
+                official_id=f"D4RL/kitchen/{level}-v2",
+                regenerated_id=None,
+                eval_env_id="FrankaKitchen-v1",
+                # D4RL's evaluation: a sub-task pays once when completed, so returns lie in [0, 4].
+                eval_env_kwargs=_frozen({"tasks_to_complete": subtasks, "max_episode_steps": horizon}),
+                horizon=horizon,
+                obs_keys=("observation",),
+                reference_scores=ReferenceScores("D4RL: 0 and the number of target sub-tasks (4)", 0.0, 4.0),
+                data_env_kwargs=_frozen(
+                    {
+                        "tasks_to_complete": subtasks,
+                        "remove_task_when_completed": False,
+                        "terminate_on_tasks_completed": False,
+                        "max_episode_steps": horizon,
+                    }
+                ),
+                data_status="not possible offline: D4RL's kitchen data are human VR demonstrations",
+            )
+        )
+    return tasks
+
+
+_ANTMAZE_ENVS = {
+    "medium-play": "AntMaze_Medium-v4",
+    "medium-diverse": "AntMaze_Medium_Diverse_GR-v4",
+    "large-play": "AntMaze_Large-v4",
+    "large-diverse": "AntMaze_Large_Diverse_GR-v4",
+}
+
+
+def _antmaze_tasks() -> list[Task]:
+    tasks = []
+    for level, env_id in _ANTMAZE_ENVS.items():
+        kwargs = {"continuing_task": True, "reset_target": False, "max_episode_steps": 1000}
+        tasks.append(
+            Task(
+                name=f"antmaze-{level}",
+                family="antmaze",
+                official_id=f"D4RL/antmaze/{level}-v1",
+                regenerated_id=None,
+                eval_env_id=env_id,
+                eval_env_kwargs=_frozen(kwargs),
+                horizon=1000,
+                obs_keys=("observation", "desired_goal"),
+                reference_scores=ReferenceScores("D4RL: 0 and 1 (success)", 0.0, 1.0),
+                data_env_kwargs=_frozen(kwargs),
+                data_status="not possible offline: Farama's goal-reaching ant expert is unavailable",
+            )
+        )
+    return tasks
+
+
+TASKS: MappingProxyType[str, Task] = MappingProxyType(
+    {t.name: t for t in [*_maze2d_tasks(), *_locomotion_tasks(), *_kitchen_tasks(), *_antmaze_tasks()]}
+)
+
+
+class UnknownTaskError(KeyError):
+    """Raised for a task name that is not in the task table."""
+
+    def __str__(self) -> str:  # KeyError quotes its message; keep it readable.
+        return str(self.args[0])
+
+
+def get_task(name: str) -> Task:
+    """Return the task called ``name``; an unknown name lists the closest known names."""
+    try:
+        return TASKS[name]
+    except KeyError:
+        close = difflib.get_close_matches(name, list(TASKS), n=3, cutoff=0.4)
+        hint = f" Did you mean: {', '.join(close)}?" if close else ""
+        raise UnknownTaskError(
+            f"Unknown task {name!r}.{hint} Known tasks: {', '.join(TASKS)}."
+        ) from None
+
+
+TASK_METADATA_KEY = "habi_zoo_task"
+"""Metadata key naming the task of a dataset written by habi-zoo (regenerated or sample)."""
+
+
+def task_for_dataset_id(dataset_id: str) -> Task | None:
+    """The task whose official or regenerated dataset is ``dataset_id``, if any."""
+    for task in TASKS.values():
+        if dataset_id in (task.official_id, task.regenerated_id):
+            return task
+    return None

@@ -1,0 +1,46 @@
+"""Shared fixtures: a private Minari datasets folder and small datasets made during the run."""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+SMALL_STEPS = 20_000  # the issue's cap for test datasets
+SMALL_REF_EPISODES = 20
+
+
+@pytest.fixture(scope="session")
+def datasets_root(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
+    """A fresh MINARI_DATASETS_PATH for the whole test session."""
+    root = tmp_path_factory.mktemp("minari-datasets")
+    previous = os.environ.get("MINARI_DATASETS_PATH")
+    os.environ["MINARI_DATASETS_PATH"] = str(root)
+    yield root
+    if previous is None:
+        os.environ.pop("MINARI_DATASETS_PATH", None)
+    else:
+        os.environ["MINARI_DATASETS_PATH"] = previous
+
+
+@pytest.fixture(scope="session")
+def umaze_small(datasets_root: Path) -> str:
+    """habi-zoo/pointmaze/umaze-v2 regenerated with 20k steps of the recipe."""
+    from habi_zoo.data.generate.pointmaze import PointMazeRecipe, generate_pointmaze
+
+    return generate_pointmaze(
+        "maze2d-umaze", PointMazeRecipe(steps=SMALL_STEPS, ref_episodes=SMALL_REF_EPISODES), progress=False
+    )
+
+
+@pytest.fixture()
+def empty_root(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """A datasets folder of this test alone, with nothing in it."""
+    root = tmp_path / "datasets"
+    root.mkdir()
+    monkeypatch.setenv("MINARI_DATASETS_PATH", str(root))
+    return root

@@ -30,7 +30,8 @@ test: install
 	$(PY) -m pytest
 
 lint: install
-	$(PY) -m ruff check habi_zoo tests
+	$(PY) -m ruff check habi_zoo tests benchmarks
+	$(PY) -m ruff format --check habi_zoo tests benchmarks
 	$(PY) -m mypy
 
 # For now: regenerate a small maze2d dataset (20k of the recipe's 1M steps) and summarize it.

@@ -54,8 +54,12 @@ class TrajectoryWindows:
 
 
 def make_windows(
-    obs_index: np.ndarray, episode_state_starts: np.ndarray, episode_lengths: np.ndarray,
-    horizon: int, stride: int, pad: bool = True,
+    obs_index: np.ndarray,
+    episode_state_starts: np.ndarray,
+    episode_lengths: np.ndarray,
+    horizon: int,
+    stride: int,
+    pad: bool = True,
 ) -> TrajectoryWindows:
     """Windows starting at every transition (``pad=True``) or only where all tokens are real.
 
@@ -71,5 +75,9 @@ def make_windows(
     first_state = obs_index.astype(np.int64)
     if not pad:
         keep = first_state + (horizon - 1) * stride <= last_state
-        transition_index, first_state, last_state = transition_index[keep], first_state[keep], last_state[keep]
+        transition_index, first_state, last_state = (
+            transition_index[keep],
+            first_state[keep],
+            last_state[keep],
+        )
     return TrajectoryWindows(horizon, stride, transition_index, first_state, last_state.astype(np.int64))

@@ -47,14 +47,17 @@ class OfflineDataset:
     # ---- construction -------------------------------------------------------------------
 
     @classmethod
-    def from_minari(cls, minari_dataset: Any, obs_keys: Sequence[str] | None = None,
-                    progress: bool = False) -> OfflineDataset:
+    def from_minari(
+        cls, minari_dataset: Any, obs_keys: Sequence[str] | None = None, progress: bool = False
+    ) -> OfflineDataset:
         """Flatten a loaded ``minari.MinariDataset``; ``obs_keys`` defaults to the task's keys."""
         dataset_id = minari_dataset.spec.dataset_id
         metadata = dict(minari_dataset.storage.metadata)
         task = task_for_dataset_id(dataset_id) or TASKS.get(metadata.get(TASK_METADATA_KEY, ""))
         obs_space = minari_dataset.observation_space
-        keys = _choose_keys(obs_space, obs_keys if obs_keys is not None else (task.obs_keys if task else None))
+        keys = _choose_keys(
+            obs_space, obs_keys if obs_keys is not None else (task.obs_keys if task else None)
+        )
         episodes = minari_dataset.iterate_episodes()
         if progress:
             episodes = tqdm(episodes, total=minari_dataset.total_episodes, desc=f"loading {dataset_id}")
@@ -71,24 +74,44 @@ class OfflineDataset:
         if not lengths:
             raise ValueError(f"dataset {dataset_id!r} has no episodes")
         return cls.from_episode_arrays(
-            obs_parts, act_parts, rew_parts, term_parts, trunc_parts,
-            observation_space=obs_space, action_space=minari_dataset.action_space,
-            obs_keys=keys, dataset_id=dataset_id, checksum=dataset_checksum(dataset_id),
-            task=task, metadata=metadata,
+            obs_parts,
+            act_parts,
+            rew_parts,
+            term_parts,
+            trunc_parts,
+            observation_space=obs_space,
+            action_space=minari_dataset.action_space,
+            obs_keys=keys,
+            dataset_id=dataset_id,
+            checksum=dataset_checksum(dataset_id),
+            task=task,
+            metadata=metadata,
         )
 
     @classmethod
     def from_episode_arrays(
-        cls, observations: Sequence[np.ndarray], actions: Sequence[np.ndarray], rewards: Sequence[np.ndarray],
-        terminals: Sequence[np.ndarray], timeouts: Sequence[np.ndarray], *, observation_space: spaces.Space[Any],
-        action_space: spaces.Box, obs_keys: tuple[str, ...] | None, dataset_id: str, checksum: str | None = None,
-        task: Task | None = None, metadata: dict[str, Any] | None = None,
+        cls,
+        observations: Sequence[np.ndarray],
+        actions: Sequence[np.ndarray],
+        rewards: Sequence[np.ndarray],
+        terminals: Sequence[np.ndarray],
+        timeouts: Sequence[np.ndarray],
+        *,
+        observation_space: spaces.Space[Any],
+        action_space: spaces.Box,
+        obs_keys: tuple[str, ...] | None,
+        dataset_id: str,
+        checksum: str | None = None,
+        task: Task | None = None,
+        metadata: dict[str, Any] | None = None,
     ) -> OfflineDataset:
         """Build from per-episode arrays: observations (T+1, d), the rest with T rows each."""
         lengths = np.asarray([len(a) for a in actions], dtype=np.int64)
         for i, (obs, n) in enumerate(zip(observations, lengths, strict=True)):
             if len(obs) != n + 1:
-                raise ValueError(f"episode {i}: expected {n + 1} observations for {n} actions, got {len(obs)}")
+                raise ValueError(
+                    f"episode {i}: expected {n + 1} observations for {n} actions, got {len(obs)}"
+                )
         state_starts = np.concatenate([[0], np.cumsum(lengths + 1)[:-1]]).astype(np.int64)
         obs_index = np.concatenate([s + np.arange(n) for s, n in zip(state_starts, lengths, strict=True)])
         arrays = dict(
@@ -101,9 +124,17 @@ class OfflineDataset:
         if checksum is None:
             checksum = _array_checksum(arrays)
         return cls(
-            **arrays, obs_index=obs_index.astype(np.int64), episode_state_starts=state_starts,
-            episode_lengths=lengths, observation_space=observation_space, action_space=action_space,
-            obs_keys=obs_keys, dataset_id=dataset_id, checksum=checksum, task=task, metadata=metadata or {},
+            **arrays,
+            obs_index=obs_index.astype(np.int64),
+            episode_state_starts=state_starts,
+            episode_lengths=lengths,
+            observation_space=observation_space,
+            action_space=action_space,
+            obs_keys=obs_keys,
+            dataset_id=dataset_id,
+            checksum=checksum,
+            task=task,
+            metadata=metadata or {},
         )
 
     # ---- views --------------------------------------------------------------------------
@@ -129,8 +160,12 @@ class OfflineDataset:
         idx = self.obs_index if rows is None else self.obs_index[rows]
         sel = slice(None) if rows is None else rows
         return TransitionBatch(
-            observations=self.observations[idx], actions=self.actions[sel], rewards=self.rewards[sel],
-            next_observations=self.observations[idx + 1], terminals=self.terminals[sel], timeouts=self.timeouts[sel],
+            observations=self.observations[idx],
+            actions=self.actions[sel],
+            rewards=self.rewards[sel],
+            next_observations=self.observations[idx + 1],
+            terminals=self.terminals[sel],
+            timeouts=self.timeouts[sel],
         )
 
     def sample_transitions(self, batch_size: int, rng: np.random.Generator) -> TransitionBatch:
@@ -138,7 +173,9 @@ class OfflineDataset:
 
     def windows(self, horizon: int, stride: int, pad: bool = True) -> TrajectoryWindows:
         """Windows of ``horizon`` states ``stride`` steps apart (see :class:`TrajectoryWindows`)."""
-        return make_windows(self.obs_index, self.episode_state_starts, self.episode_lengths, horizon, stride, pad)
+        return make_windows(
+            self.obs_index, self.episode_state_starts, self.episode_lengths, horizon, stride, pad
+        )
 
     def window_states(self, windows: TrajectoryWindows, rows: np.ndarray) -> np.ndarray:
         """States of windows ``rows``: (len(rows), horizon, obs_dim)."""
@@ -179,7 +216,9 @@ class OfflineDataset:
 def _choose_keys(space: spaces.Space[Any], keys: Sequence[str] | None) -> tuple[str, ...] | None:
     if not isinstance(space, spaces.Dict):
         if keys:
-            raise ValueError(f"obs_keys {list(keys)} given but the observation space is a {type(space).__name__}")
+            raise ValueError(
+                f"obs_keys {list(keys)} given but the observation space is a {type(space).__name__}"
+            )
         return None
     available = leaf_paths(space)
     chosen = tuple(keys) if keys else tuple(available)
@@ -197,8 +236,10 @@ def _array_checksum(arrays: dict[str, np.ndarray]) -> str:
     return digest.hexdigest()
 
 
-def load_dataset(task_or_id: str, download: bool = False, obs_keys: Sequence[str] | None = None,
-                 progress: bool = False) -> OfflineDataset:
+def load_dataset(
+    task_or_id: str, download: bool = False, obs_keys: Sequence[str] | None = None, progress: bool = False
+) -> OfflineDataset:
     """Load a task's dataset (official -> regenerated -> error) or a Minari id as an OfflineDataset."""
-    return OfflineDataset.from_minari(open_minari(task_or_id, download=download), obs_keys=obs_keys,
-                                      progress=progress)
+    return OfflineDataset.from_minari(
+        open_minari(task_or_id, download=download), obs_keys=obs_keys, progress=progress
+    )

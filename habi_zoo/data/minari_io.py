@@ -86,7 +86,9 @@ def resolve_dataset_id(task_or_id: str, download: bool = False) -> str:
             minari.download_dataset(task_or_id)
             return task_or_id
         except Exception as exc:
-            raise DatasetNotFoundError(f"Dataset {task_or_id!r} is not on disk and could not be downloaded: {exc}") from exc
+            raise DatasetNotFoundError(
+                f"Dataset {task_or_id!r} is not on disk and could not be downloaded: {exc}"
+            ) from exc
     raise DatasetNotFoundError(
         f"Dataset {task_or_id!r} is not on disk (datasets folder: {datasets_root()}). "
         f"Get it with `minari download {task_or_id}`, or load it with download=True."
@@ -102,7 +104,8 @@ def open_minari(task_or_id: str, download: bool = False) -> Any:
             list(dataset.storage.get_episodes([0]))
     except Exception as exc:
         raise DatasetCorruptError(
-            f"Dataset {dataset_id!r} at {dataset_dir(dataset_id)} cannot be read ({type(exc).__name__}: {exc}). "
+            f"Dataset {dataset_id!r} at {dataset_dir(dataset_id)} cannot be read "
+            f"({type(exc).__name__}: {exc}). "
             f"Delete it (`minari delete {dataset_id}`) and regenerate or download it again."
         ) from exc
     return dataset

@@ -256,9 +256,7 @@ def get_task(name: str) -> Task:
     except KeyError:
         close = difflib.get_close_matches(name, list(TASKS), n=3, cutoff=0.4)
         hint = f" Did you mean: {', '.join(close)}?" if close else ""
-        raise UnknownTaskError(
-            f"Unknown task {name!r}.{hint} Known tasks: {', '.join(TASKS)}."
-        ) from None
+        raise UnknownTaskError(f"Unknown task {name!r}.{hint} Known tasks: {', '.join(TASKS)}.") from None
 
 
 TASK_METADATA_KEY = "habi_zoo_task"

@@ -14,7 +14,9 @@ from habi_zoo.data.tasks import TASKS, get_task
 gym.register_envs(gymnasium_robotics)
 
 
-def _env_factory(task_or_id: str, render_mode: str | None, overrides: dict[str, Any]) -> Callable[[], gym.Env]:
+def _env_factory(
+    task_or_id: str, render_mode: str | None, overrides: dict[str, Any]
+) -> Callable[[], gym.Env]:
     if task_or_id in TASKS or "/" not in task_or_id:
         task = get_task(task_or_id)
         kwargs = {**task.eval_env_kwargs, **overrides}
@@ -29,8 +31,13 @@ def _env_factory(task_or_id: str, render_mode: str | None, overrides: dict[str, 
     return lambda: dataset.recover_environment(eval_env=True, **extra)
 
 
-def make_env(task_or_id: str, seed: int | None = None, render_mode: str | None = None,
-             n_envs: int | None = None, **overrides: Any) -> gym.Env | gym.vector.VectorEnv:
+def make_env(
+    task_or_id: str,
+    seed: int | None = None,
+    render_mode: str | None = None,
+    n_envs: int | None = None,
+    **overrides: Any,
+) -> gym.Env | gym.vector.VectorEnv:
     """The evaluation env of a task (from the task table) or of a dataset id (its eval_env_spec).
 
     With ``n_envs`` a ``SyncVectorEnv`` of that many copies; ``seed`` seeds the first reset

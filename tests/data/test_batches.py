@@ -11,10 +11,15 @@ def _two_episode_dataset() -> OfflineDataset:
     ep1 = np.arange(100, 104, dtype=np.float32)[:, None]
     acts = [np.full((5, 1), 0.5, np.float32), np.full((3, 1), -0.5, np.float32)]
     return OfflineDataset.from_episode_arrays(
-        [ep0, ep1], acts, [np.ones(5), np.zeros(3)], [np.zeros(5, bool), np.r_[0, 0, 1].astype(bool)],
+        [ep0, ep1],
+        acts,
+        [np.ones(5), np.zeros(3)],
+        [np.zeros(5, bool), np.r_[0, 0, 1].astype(bool)],
         [np.r_[0, 0, 0, 0, 1].astype(bool), np.zeros(3, bool)],
-        observation_space=spaces.Box(-np.inf, np.inf, (1,)), action_space=spaces.Box(-1, 1, (1,)),
-        obs_keys=None, dataset_id="test/two-episodes-v0",
+        observation_space=spaces.Box(-np.inf, np.inf, (1,)),
+        action_space=spaces.Box(-1, 1, (1,)),
+        obs_keys=None,
+        dataset_id="test/two-episodes-v0",
     )
 
 
@@ -61,9 +66,15 @@ def test_window_arguments_are_checked() -> None:
 def test_episode_arrays_must_have_one_more_observation_than_actions() -> None:
     with pytest.raises(ValueError, match="expected 3 observations for 2 actions"):
         OfflineDataset.from_episode_arrays(
-            [np.zeros((2, 1))], [np.zeros((2, 1))], [np.zeros(2)], [np.zeros(2, bool)], [np.zeros(2, bool)],
-            observation_space=spaces.Box(-1, 1, (1,)), action_space=spaces.Box(-1, 1, (1,)),
-            obs_keys=None, dataset_id="test/bad-v0",
+            [np.zeros((2, 1))],
+            [np.zeros((2, 1))],
+            [np.zeros(2)],
+            [np.zeros(2, bool)],
+            [np.zeros(2, bool)],
+            observation_space=spaces.Box(-1, 1, (1,)),
+            action_space=spaces.Box(-1, 1, (1,)),
+            obs_keys=None,
+            dataset_id="test/bad-v0",
         )
 
 
@@ -72,8 +83,14 @@ def test_in_memory_checksum_tracks_content() -> None:
     assert a.checksum == b.checksum
     ep = [np.zeros((3, 1), np.float32)]
     c = OfflineDataset.from_episode_arrays(
-        ep, [np.zeros((2, 1))], [np.zeros(2)], [np.zeros(2, bool)], [np.zeros(2, bool)],
-        observation_space=spaces.Box(-1, 1, (1,)), action_space=spaces.Box(-1, 1, (1,)),
-        obs_keys=None, dataset_id="test/other-v0",
+        ep,
+        [np.zeros((2, 1))],
+        [np.zeros(2)],
+        [np.zeros(2, bool)],
+        [np.zeros(2, bool)],
+        observation_space=spaces.Box(-1, 1, (1,)),
+        action_space=spaces.Box(-1, 1, (1,)),
+        obs_keys=None,
+        dataset_id="test/other-v0",
     )
     assert c.checksum != a.checksum

@@ -43,8 +43,10 @@ def test_loaded_transitions_match_the_minari_episodes(umaze_small: str) -> None:
     ep = next(iter(raw.iterate_episodes([3])))
     start = int(data.episode_state_starts[3])
     flat = np.concatenate([ep.observations["observation"], ep.observations["desired_goal"]], axis=1)
-    np.testing.assert_allclose(data.observations[start:start + len(flat)], flat, rtol=1e-6)
-    batch = data.transitions(np.arange(int(data.episode_lengths[:3].sum()), int(data.episode_lengths[:4].sum())))
+    np.testing.assert_allclose(data.observations[start : start + len(flat)], flat, rtol=1e-6)
+    batch = data.transitions(
+        np.arange(int(data.episode_lengths[:3].sum()), int(data.episode_lengths[:4].sum()))
+    )
     np.testing.assert_allclose(batch.actions, ep.actions, rtol=1e-6)
     np.testing.assert_allclose(batch.next_observations, flat[1:], rtol=1e-6)
 
@@ -89,13 +91,15 @@ def test_unknown_task_and_missing_dataset_errors(empty_root: Path) -> None:
     message = str(info.value)
     assert "minari download D4RL/pointmaze/large-v2" in message
     assert "habi-zoo datasets generate maze2d-large" in message
-    with pytest.raises(DatasetNotFoundError, match="none possible here .*human VR demonstrations"):
+    with pytest.raises(DatasetNotFoundError, match=r"none possible here .*human VR demonstrations"):
         load_dataset("kitchen-mixed")
     with pytest.raises(DatasetNotFoundError, match="minari download someone/thing-v0"):
         load_dataset("someone/thing-v0")
 
 
-def test_failed_download_falls_back_with_both_commands(empty_root: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+def test_failed_download_falls_back_with_both_commands(
+    empty_root: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
     def offline(dataset_id: str) -> None:
         raise ConnectionError("network is unreachable")
 
@@ -106,10 +110,12 @@ def test_failed_download_falls_back_with_both_commands(empty_root: Path, monkeyp
     assert "habi-zoo datasets generate maze2d-medium" in str(info.value)
 
 
-def test_corrupt_dataset_file_is_a_clear_error(umaze_small: str, datasets_root: Path, empty_root: Path) -> None:
+def test_corrupt_dataset_file_is_a_clear_error(
+    umaze_small: str, datasets_root: Path, empty_root: Path
+) -> None:
     target = empty_root / umaze_small
     shutil.copytree(datasets_root / umaze_small, target)
     data_file = target / "data" / "main_data.hdf5"
     data_file.write_bytes(data_file.read_bytes()[:4096])  # a truncated download or disk error
-    with pytest.raises(DatasetCorruptError, match="cannot be read.*minari delete"):
+    with pytest.raises(DatasetCorruptError, match=r"cannot be read.*minari delete"):
         load_dataset("maze2d-umaze")

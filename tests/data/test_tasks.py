@@ -4,7 +4,11 @@ from habi_zoo.data.tasks import TASKS, UnknownTaskError, get_task, task_for_data
 
 PAPER_TASKS = [
     *(f"maze2d-{m}" for m in ("umaze", "medium", "large")),
-    *(f"{e}-{lvl}" for e in ("hopper", "halfcheetah", "walker2d") for lvl in ("medium", "medium-replay", "medium-expert")),
+    *(
+        f"{e}-{lvl}"
+        for e in ("hopper", "halfcheetah", "walker2d")
+        for lvl in ("medium", "medium-replay", "medium-expert")
+    ),
     *(f"kitchen-{lvl}" for lvl in ("complete", "partial", "mixed")),
     *(f"antmaze-{s}-{k}" for s in ("medium", "large") for k in ("play", "diverse")),
 ]

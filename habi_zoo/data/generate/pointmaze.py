@@ -71,8 +71,14 @@ class WaypointController:
     original script's single global stream.
     """
 
-    def __init__(self, maze: Any, rng: np.random.RandomState, p_gain: float = 10.0, d_gain: float = -1.0,
-                 waypoint_threshold: float = 0.1) -> None:
+    def __init__(
+        self,
+        maze: Any,
+        rng: np.random.RandomState,
+        p_gain: float = 10.0,
+        d_gain: float = -1.0,
+        waypoint_threshold: float = 0.1,
+    ) -> None:
         self.maze = maze
         self.rng = rng
         self.p_gain, self.d_gain = p_gain, d_gain
@@ -89,17 +95,20 @@ class WaypointController:
 
     def _replan(self, obs: dict[str, np.ndarray]) -> None:
         here = self._cell(obs["achieved_goal"])
-        self._goal_xy = np.array(obs["desired_goal"], dtype=np.float64)
-        self._goal_cell = self._cell(self._goal_xy)
+        goal_xy = np.array(obs["desired_goal"], dtype=np.float64)
+        self._goal_xy = goal_xy
+        self._goal_cell = self._cell(goal_xy)
         self._path = dfs_path(self.maze.maze_map, here, self._goal_cell)
         if self._path:
             # The first waypoint is the next cell's centre without jitter, even when that cell is
             # the goal cell (then the controller aims at its centre, as the original one does).
             self._target_cell = self._path[here]
-            self._target_xy = np.asarray(self.maze.cell_rowcol_to_xy(np.array(self._target_cell)), dtype=np.float64)
+            self._target_xy = np.asarray(
+                self.maze.cell_rowcol_to_xy(np.array(self._target_cell)), dtype=np.float64
+            )
         else:  # already in the goal cell: head for the goal itself
             self._target_cell = self._goal_cell
-            self._target_xy = self._goal_xy
+            self._target_xy = goal_xy
 
     def __call__(self, obs: dict[str, np.ndarray]) -> np.ndarray:
         """The PD action (2,) float64, not clipped, for one pointmaze observation dict."""
@@ -109,19 +118,34 @@ class WaypointController:
         if dist <= self.waypoint_threshold and self._target_cell != self._goal_cell:
             self._target_cell = self._path[self._target_cell]
             if self._target_cell == self._goal_cell:
-                self._target_xy = self._goal_xy
+                self._target_xy = np.array(obs["desired_goal"], dtype=np.float64)
             else:
-                centre = np.asarray(self.maze.cell_rowcol_to_xy(np.array(self._target_cell)), dtype=np.float64)
+                centre = np.asarray(
+                    self.maze.cell_rowcol_to_xy(np.array(self._target_cell)), dtype=np.float64
+                )
                 self._target_xy = centre - self.rng.uniform(size=(2,)) * 0.2
         velocity = obs["observation"][2:]
         return self.p_gain * (self._target_xy - obs["achieved_goal"]) + self.d_gain * velocity
 
 
+def maze_of(env: Any) -> Any:
+    """The ``Maze`` of a (wrapped) pointmaze env."""
+    return env.unwrapped.maze
+
+
 class PointMazeStepData(minari.StepDataCallback):
     """Ends an episode at every reached goal and records qpos, qvel and goal in the infos."""
 
-    def __call__(self, env: gym.Env, obs: dict[str, np.ndarray], info: dict[str, Any], action: Any = None,
-                 rew: Any = None, terminated: Any = None, truncated: Any = None) -> dict[str, Any]:
+    def __call__(
+        self,
+        env: gym.Env,
+        obs: dict[str, np.ndarray],
+        info: dict[str, Any],
+        action: Any = None,
+        rew: Any = None,
+        terminated: Any = None,
+        truncated: Any = None,
+    ) -> dict[str, Any]:
         step_data: dict[str, Any] = super().__call__(env, obs, info, action, rew, terminated, truncated)
         if step_data["info"].get("success", False):
             step_data["truncated"] = True
@@ -150,8 +174,13 @@ class PointMazeRecipe:
                 raise ValueError(f"{name} must be a positive integer, got {getattr(self, name)}")
 
 
-def generate_pointmaze(task_name: str, recipe: PointMazeRecipe | None = None, progress: bool = True,
-                       on_step: Callable[[int], None] | None = None, overwrite: bool = False) -> str:
+def generate_pointmaze(
+    task_name: str,
+    recipe: PointMazeRecipe | None = None,
+    progress: bool = True,
+    on_step: Callable[[int], None] | None = None,
+    overwrite: bool = False,
+) -> str:
     """Write ``habi-zoo/pointmaze/<maze>-v2`` for a maze2d task; returns the dataset id.
 
     Atomic: everything is written to a staging folder and moved into place only when complete.
@@ -169,17 +198,29 @@ def generate_pointmaze(task_name: str, recipe: PointMazeRecipe | None = None, pr
     return dataset_id
 
 
-def _collect(task: Task, dataset_id: str, recipe: PointMazeRecipe, progress: bool,
-             on_step: Callable[[int], None] | None) -> None:
+def _collect(
+    task: Task,
+    dataset_id: str,
+    recipe: PointMazeRecipe,
+    progress: bool,
+    on_step: Callable[[int], None] | None,
+) -> None:
     rng = np.random.RandomState(recipe.seed)
     env = gym.make(task.eval_env_id, **task.data_env_kwargs)
     collector = minari.DataCollector(env, step_data_callback=PointMazeStepData, record_infos=True)
-    controller = WaypointController(env.unwrapped.maze, rng, recipe.p_gain, recipe.d_gain, recipe.waypoint_threshold)
+    controller = WaypointController(
+        maze_of(env), rng, recipe.p_gain, recipe.d_gain, recipe.waypoint_threshold
+    )
     seed = recipe.seed
     obs, _ = collector.reset(seed=seed)
     dataset = None
-    bar = tqdm(total=recipe.steps, desc=f"generating {dataset_id}", unit="step", disable=not progress,
-               mininterval=1.0)
+    bar = tqdm(
+        total=recipe.steps,
+        desc=f"generating {dataset_id}",
+        unit="step",
+        disable=not progress,
+        mininterval=1.0,
+    )
     try:
         for n_step in range(recipe.steps):
             action = controller(obs) + rng.randn(2) * recipe.noise_std
@@ -202,10 +243,17 @@ def _collect(task: Task, dataset_id: str, recipe: PointMazeRecipe, progress: boo
         collector.close()
 
 
-def _create(collector: minari.DataCollector, task: Task, dataset_id: str, recipe: PointMazeRecipe,
-            rng: np.random.RandomState) -> Any:
+def _create(
+    collector: minari.DataCollector,
+    task: Task,
+    dataset_id: str,
+    recipe: PointMazeRecipe,
+    rng: np.random.RandomState,
+) -> Any:
     eval_env = make_env(task.name)
-    expert = WaypointController(eval_env.unwrapped.maze, rng, recipe.p_gain, recipe.d_gain, recipe.waypoint_threshold)
+    expert = WaypointController(
+        maze_of(eval_env), rng, recipe.p_gain, recipe.d_gain, recipe.waypoint_threshold
+    )
     dataset = collector.create_dataset(
         dataset_id=dataset_id,
         eval_env=eval_env,

@@ -33,12 +33,19 @@ def _check_id(dataset_id: str) -> None:
     if dataset_id in reserved or dataset_id.startswith(_RESERVED_PREFIXES):
         raise ValueError(
             f"refusing to store a sample dataset under {dataset_id!r}: ids under "
-            f"{', '.join(_RESERVED_PREFIXES)} are official or regenerated datasets; use {SAMPLE_NAMESPACE}/..."
+            f"{', '.join(_RESERVED_PREFIXES)} are official or regenerated datasets; "
+            f"use {SAMPLE_NAMESPACE}/..."
         )
 
 
-def collect_sample_dataset(task_name: str, steps: int, seed: int = 0, dataset_id: str | None = None,
-                           policy: Callable[[Any], Any] | None = None, overwrite: bool = False) -> str:
+def collect_sample_dataset(
+    task_name: str,
+    steps: int,
+    seed: int = 0,
+    dataset_id: str | None = None,
+    policy: Callable[[Any], Any] | None = None,
+    overwrite: bool = False,
+) -> str:
     """Collect ``steps`` steps of ``policy`` (default: uniform random actions) in the task's env.
 
     Episodes last at most the task's evaluation horizon. The eval env spec and the task's

@@ -74,8 +74,9 @@ class StagedDataset:
         if namespace and namespace not in list_local_namespaces():
             create_namespace(namespace)
 
-    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
-                 tb: TracebackType | None) -> None:
+    def __exit__(
+        self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
+    ) -> None:
         if not self._committed:
             self._restore_env()
         shutil.rmtree(self.staging_root, ignore_errors=True)
@@ -86,7 +87,7 @@ class StagedDataset:
 
 def remove_stale_staging() -> list[Path]:
     """Delete staging folders of processes that no longer run (e.g. killed with SIGKILL)."""
-    removed = []
+    removed: list[Path] = []
     root = datasets_root() / STAGING_DIRNAME
     if not root.is_dir():
         return removed

@@ -1,0 +1,1 @@
+"""Diffusion maths: noise schedules, forward noising and reverse samplers. No optimizers."""

@@ -1,0 +1,1 @@
+"""Pure ``nn.Module`` building blocks: no optimizers, no environments, no NumPy."""

@@ -44,9 +44,7 @@ def regenerate(maze: str, steps: int) -> dict[str, float | int | str]:
     assert task.regenerated_id is not None
     dataset = minari.load_dataset(task.regenerated_id)
     meta = dataset.storage.metadata
-    size_mb = (
-        sum(p.stat().st_size for p in dataset_dir(task.regenerated_id).rglob("*") if p.is_file()) / 2**20
-    )
+    size_mb = sum(p.stat().st_size for p in dataset_dir(task.regenerated_id).rglob("*") if p.is_file()) / 2**20
     return {
         "maze": maze,
         "steps": dataset.total_steps,
@@ -63,9 +61,7 @@ def regenerate(maze: str, steps: int) -> dict[str, float | int | str]:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(
-        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
-    )
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("mazes", nargs="*", default=["umaze", "medium", "large"])
     parser.add_argument("--steps", type=int, default=1_000_000)
     args = parser.parse_args()

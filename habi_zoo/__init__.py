@@ -1,3 +1,7 @@
 """habi-zoo: diffusion teachers (DQL, DV) and their habitized fast policies (HI)."""
 
 __version__ = "0.1.0"
+
+from habi_zoo.algos.dql import DQL
+
+__all__ = ["DQL", "__version__"]

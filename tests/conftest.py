@@ -7,8 +7,10 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+import torch
 
 os.environ.setdefault("MUJOCO_GL", "egl")
+torch.set_num_threads(1)  # tiny networks: one thread is fastest, and tests may run beside other jobs
 
 SMALL_STEPS = 20_000  # the cap for test datasets
 SMALL_REF_EPISODES = 20

@@ -28,9 +28,7 @@ def _positive_int(text: str) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
-        prog="habi-zoo datasets", description="Task datasets: list, inspect, regenerate."
-    )
+    parser = argparse.ArgumentParser(prog="habi-zoo datasets", description="Task datasets: list, inspect, regenerate.")
     sub = parser.add_subparsers(dest="action", required=True)
     sub.add_parser("list", help="every task with the status of its official and regenerated datasets")
     info = sub.add_parser("info", help="summary of a task's (or dataset id's) dataset")
@@ -38,9 +36,7 @@ def build_parser() -> argparse.ArgumentParser:
     info.add_argument("--json", action="store_true", help="print the summary as JSON")
     gen = sub.add_parser("generate", help="regenerate a task's dataset with its recipe")
     gen.add_argument("task", help="task name, e.g. maze2d-umaze")
-    gen.add_argument(
-        "--steps", type=_positive_int, default=None, help="environment steps (default: the recipe's 1M)"
-    )
+    gen.add_argument("--steps", type=_positive_int, default=None, help="environment steps (default: the recipe's 1M)")
     gen.add_argument("--seed", type=int, default=None, help="seed (default: the recipe's, 123 for pointmaze)")
     gen.add_argument(
         "--ref-episodes",
@@ -48,9 +44,7 @@ def build_parser() -> argparse.ArgumentParser:
         default=100,
         help="episodes for each reference score (default 100)",
     )
-    gen.add_argument(
-        "--overwrite", action="store_true", help="replace an existing dataset once the new one is done"
-    )
+    gen.add_argument("--overwrite", action="store_true", help="replace an existing dataset once the new one is done")
     gen.add_argument("--no-progress", action="store_true", help="no progress bar")
     sample = sub.add_parser(
         "sample",
@@ -60,9 +54,7 @@ def build_parser() -> argparse.ArgumentParser:
     sample.add_argument("task")
     sample.add_argument("--steps", type=_positive_int, default=1000)
     sample.add_argument("--seed", type=int, default=0)
-    sample.add_argument(
-        "--id", dest="dataset_id", default=None, help="dataset id (default habi-zoo-sample/...)"
-    )
+    sample.add_argument("--id", dest="dataset_id", default=None, help="dataset id (default habi-zoo-sample/...)")
     return parser
 
 
@@ -71,9 +63,7 @@ def _cmd_list() -> int:
     rows = [("task", "official dataset", "regenerated dataset", "status")]
     for task in TASKS.values():
         official = (
-            f"{task.official_id} [{'on disk' if is_local(task.official_id) else 'absent'}]"
-            if task.official_id
-            else "-"
+            f"{task.official_id} [{'on disk' if is_local(task.official_id) else 'absent'}]" if task.official_id else "-"
         )
         regen = (
             f"{task.regenerated_id} [{'on disk' if is_local(task.regenerated_id) else 'not generated'}]"
@@ -118,9 +108,7 @@ def _cmd_generate(args: argparse.Namespace) -> int:
     recipe = PointMazeRecipe(ref_episodes=args.ref_episodes)
     overrides = {k: v for k, v in (("steps", args.steps), ("seed", args.seed)) if v is not None}
     recipe = PointMazeRecipe(**{**recipe.__dict__, **overrides})
-    dataset_id = generate_pointmaze(
-        task.name, recipe, progress=not args.no_progress, overwrite=args.overwrite
-    )
+    dataset_id = generate_pointmaze(task.name, recipe, progress=not args.no_progress, overwrite=args.overwrite)
     print(f"wrote {dataset_id} to {datasets_root() / dataset_id}")
     return _cmd_info(dataset_id, as_json=False)
 

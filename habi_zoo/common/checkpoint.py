@@ -48,9 +48,7 @@ def library_versions() -> dict[str, str]:
     }
 
 
-def write_checkpoint(
-    path: str | os.PathLike[str], config: dict[str, Any], tensors: dict[str, torch.Tensor]
-) -> Path:
+def write_checkpoint(path: str | os.PathLike[str], config: dict[str, Any], tensors: dict[str, torch.Tensor]) -> Path:
     """Write the zip atomically (temp file, then rename); adds ``.zip`` when the name has no suffix."""
     path = Path(path)
     if path.suffix == "":
@@ -68,6 +66,7 @@ def write_checkpoint(
         with os.fdopen(fd, "wb") as raw, zipfile.ZipFile(raw, "w", zipfile.ZIP_STORED) as zf:
             zf.writestr(CONFIG_MEMBER, json.dumps(config, indent=2, sort_keys=True))
             zf.writestr(WEIGHTS_MEMBER, weights)
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes the file private; a checkpoint is not
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
@@ -129,6 +128,13 @@ def load_state_strict(module: torch.nn.Module, tensors: dict[str, torch.Tensor],
     for name, value in own.items():
         if tuple(tensors[name].shape) != tuple(value.shape):
             raise CheckpointError(
-                f"{source}: tensor {name!r} has shape {tuple(tensors[name].shape)}, the model expects {tuple(value.shape)}"
+                f"{source}: tensor {name!r} has shape {tuple(tensors[name].shape)}, "
+                f"the model expects {tuple(value.shape)}"
             )
     module.load_state_dict(tensors)
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask

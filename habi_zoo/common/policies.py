@@ -34,9 +34,7 @@ class ObservationAdapter:
     def to_batch(self, observation: Any) -> tuple[np.ndarray, bool]:
         """(batch (B, obs_dim) float32, whether a single observation was given)."""
         if isinstance(observation, tuple) and len(observation) == 2 and isinstance(observation[1], dict):
-            raise ValueError(
-                "predict() got an (obs, info) tuple: pass only the observation returned by reset()"
-            )
+            raise ValueError("predict() got an (obs, info) tuple: pass only the observation returned by reset()")
         if self.obs_keys is None:
             batch, single = self._box(observation)
         else:
@@ -54,7 +52,8 @@ class ObservationAdapter:
         if obs.ndim == len(self._box_shape) + 1 and obs.shape[1:] == self._box_shape:
             return obs.reshape(obs.shape[0], self.obs_dim), False
         raise ValueError(
-            f"expected an observation of shape {self._box_shape} or a batch (n, {', '.join(map(str, self._box_shape))}), "
+            f"expected an observation of shape {self._box_shape} "
+            f"or a batch (n, {', '.join(map(str, self._box_shape))}), "
             f"got shape {obs.shape}"
         )
 
@@ -72,9 +71,7 @@ class ObservationAdapter:
             elif value.ndim == len(shape) + 1 and value.shape[1:] == shape:
                 is_single, n = False, value.shape[0]
             else:
-                raise ValueError(
-                    f"observation[{key!r}] should have shape {shape} or (n, *{shape}), got {value.shape}"
-                )
+                raise ValueError(f"observation[{key!r}] should have shape {shape} or (n, *{shape}), got {value.shape}")
             if single is None:
                 single, batch_size = is_single, n
             elif (is_single, n) != (single, batch_size):

@@ -55,9 +55,7 @@ class OfflineDataset:
         metadata = dict(minari_dataset.storage.metadata)
         task = task_for_dataset_id(dataset_id) or TASKS.get(metadata.get(TASK_METADATA_KEY, ""))
         obs_space = minari_dataset.observation_space
-        keys = _choose_keys(
-            obs_space, obs_keys if obs_keys is not None else (task.obs_keys if task else None)
-        )
+        keys = _choose_keys(obs_space, obs_keys if obs_keys is not None else (task.obs_keys if task else None))
         episodes = minari_dataset.iterate_episodes()
         if progress:
             episodes = tqdm(episodes, total=minari_dataset.total_episodes, desc=f"loading {dataset_id}")
@@ -109,9 +107,7 @@ class OfflineDataset:
         lengths = np.asarray([len(a) for a in actions], dtype=np.int64)
         for i, (obs, n) in enumerate(zip(observations, lengths, strict=True)):
             if len(obs) != n + 1:
-                raise ValueError(
-                    f"episode {i}: expected {n + 1} observations for {n} actions, got {len(obs)}"
-                )
+                raise ValueError(f"episode {i}: expected {n + 1} observations for {n} actions, got {len(obs)}")
         state_starts = np.concatenate([[0], np.cumsum(lengths + 1)[:-1]]).astype(np.int64)
         obs_index = np.concatenate([s + np.arange(n) for s, n in zip(state_starts, lengths, strict=True)])
         arrays = dict(
@@ -173,9 +169,7 @@ class OfflineDataset:
 
     def windows(self, horizon: int, stride: int, pad: bool = True) -> TrajectoryWindows:
         """Windows of ``horizon`` states ``stride`` steps apart (see :class:`TrajectoryWindows`)."""
-        return make_windows(
-            self.obs_index, self.episode_state_starts, self.episode_lengths, horizon, stride, pad
-        )
+        return make_windows(self.obs_index, self.episode_state_starts, self.episode_lengths, horizon, stride, pad)
 
     def window_states(self, windows: TrajectoryWindows, rows: np.ndarray) -> np.ndarray:
         """States of windows ``rows``: (len(rows), horizon, obs_dim)."""
@@ -216,9 +210,7 @@ class OfflineDataset:
 def _choose_keys(space: spaces.Space[Any], keys: Sequence[str] | None) -> tuple[str, ...] | None:
     if not isinstance(space, spaces.Dict):
         if keys:
-            raise ValueError(
-                f"obs_keys {list(keys)} given but the observation space is a {type(space).__name__}"
-            )
+            raise ValueError(f"obs_keys {list(keys)} given but the observation space is a {type(space).__name__}")
         return None
     available = leaf_paths(space)
     chosen = tuple(keys) if keys else tuple(available)
@@ -240,6 +232,4 @@ def load_dataset(
     task_or_id: str, download: bool = False, obs_keys: Sequence[str] | None = None, progress: bool = False
 ) -> OfflineDataset:
     """Load a task's dataset (official -> regenerated -> error) or a Minari id as an OfflineDataset."""
-    return OfflineDataset.from_minari(
-        open_minari(task_or_id, download=download), obs_keys=obs_keys, progress=progress
-    )
+    return OfflineDataset.from_minari(open_minari(task_or_id, download=download), obs_keys=obs_keys, progress=progress)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import torch
@@ -28,7 +29,7 @@ def cosine_betas(n_steps: int, s: float = 0.008) -> torch.Tensor:
     return (1 - f[1:] / f[:-1]).clamp(max=0.999)
 
 
-SCHEDULES = {"vp": vp_betas, "linear": linear_betas, "cosine": cosine_betas}
+SCHEDULES: dict[str, Callable[[int], torch.Tensor]] = {"vp": vp_betas, "linear": linear_betas, "cosine": cosine_betas}
 
 
 @dataclass(frozen=True)

@@ -14,9 +14,7 @@ from habi_zoo.data.tasks import TASKS, get_task
 gym.register_envs(gymnasium_robotics)
 
 
-def _env_factory(
-    task_or_id: str, render_mode: str | None, overrides: dict[str, Any]
-) -> Callable[[], gym.Env]:
+def _env_factory(task_or_id: str, render_mode: str | None, overrides: dict[str, Any]) -> Callable[[], gym.Env]:
     if task_or_id in TASKS or "/" not in task_or_id:
         task = get_task(task_or_id)
         kwargs = {**task.eval_env_kwargs, **overrides}

@@ -20,7 +20,8 @@ class SinusoidalEmbedding(nn.Module):
         self.register_buffer("freqs", freqs, persistent=False)
 
     def forward(self, t: torch.Tensor) -> torch.Tensor:
-        angles = t.float()[:, None] * self.freqs[None, :]
+        freqs: torch.Tensor = self.freqs  # type: ignore[assignment]
+        angles = t.float()[:, None] * freqs[None, :]
         return torch.cat([angles.sin(), angles.cos()], dim=-1)
 
 
@@ -29,9 +30,7 @@ class TimeEmbedding(nn.Module):
 
     def __init__(self, dim: int = 16) -> None:
         super().__init__()
-        self.net = nn.Sequential(
-            SinusoidalEmbedding(dim), nn.Linear(dim, 2 * dim), nn.Mish(), nn.Linear(2 * dim, dim)
-        )
+        self.net = nn.Sequential(SinusoidalEmbedding(dim), nn.Linear(dim, 2 * dim), nn.Mish(), nn.Linear(2 * dim, dim))
 
     def forward(self, t: torch.Tensor) -> torch.Tensor:
         return self.net(t)

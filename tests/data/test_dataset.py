@@ -44,9 +44,7 @@ def test_loaded_transitions_match_the_minari_episodes(umaze_small: str) -> None:
     start = int(data.episode_state_starts[3])
     flat = np.concatenate([ep.observations["observation"], ep.observations["desired_goal"]], axis=1)
     np.testing.assert_allclose(data.observations[start : start + len(flat)], flat, rtol=1e-6)
-    batch = data.transitions(
-        np.arange(int(data.episode_lengths[:3].sum()), int(data.episode_lengths[:4].sum()))
-    )
+    batch = data.transitions(np.arange(int(data.episode_lengths[:3].sum()), int(data.episode_lengths[:4].sum())))
     np.testing.assert_allclose(batch.actions, ep.actions, rtol=1e-6)
     np.testing.assert_allclose(batch.next_observations, flat[1:], rtol=1e-6)
 
@@ -97,9 +95,7 @@ def test_unknown_task_and_missing_dataset_errors(empty_root: Path) -> None:
         load_dataset("someone/thing-v0")
 
 
-def test_failed_download_falls_back_with_both_commands(
-    empty_root: Path, monkeypatch: pytest.MonkeyPatch
-) -> None:
+def test_failed_download_falls_back_with_both_commands(empty_root: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     def offline(dataset_id: str) -> None:
         raise ConnectionError("network is unreachable")
 
@@ -110,9 +106,7 @@ def test_failed_download_falls_back_with_both_commands(
     assert "habi-zoo datasets generate maze2d-medium" in str(info.value)
 
 
-def test_corrupt_dataset_file_is_a_clear_error(
-    umaze_small: str, datasets_root: Path, empty_root: Path
-) -> None:
+def test_corrupt_dataset_file_is_a_clear_error(umaze_small: str, datasets_root: Path, empty_root: Path) -> None:
     target = empty_root / umaze_small
     shutil.copytree(datasets_root / umaze_small, target)
     data_file = target / "data" / "main_data.hdf5"

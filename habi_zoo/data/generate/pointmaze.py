@@ -103,9 +103,7 @@ class WaypointController:
             # The first waypoint is the next cell's centre without jitter, even when that cell is
             # the goal cell (then the controller aims at its centre, as the original one does).
             self._target_cell = self._path[here]
-            self._target_xy = np.asarray(
-                self.maze.cell_rowcol_to_xy(np.array(self._target_cell)), dtype=np.float64
-            )
+            self._target_xy = np.asarray(self.maze.cell_rowcol_to_xy(np.array(self._target_cell)), dtype=np.float64)
         else:  # already in the goal cell: head for the goal itself
             self._target_cell = self._goal_cell
             self._target_xy = goal_xy
@@ -120,9 +118,7 @@ class WaypointController:
             if self._target_cell == self._goal_cell:
                 self._target_xy = np.array(obs["desired_goal"], dtype=np.float64)
             else:
-                centre = np.asarray(
-                    self.maze.cell_rowcol_to_xy(np.array(self._target_cell)), dtype=np.float64
-                )
+                centre = np.asarray(self.maze.cell_rowcol_to_xy(np.array(self._target_cell)), dtype=np.float64)
                 self._target_xy = centre - self.rng.uniform(size=(2,)) * 0.2
         velocity = obs["observation"][2:]
         return self.p_gain * (self._target_xy - obs["achieved_goal"]) + self.d_gain * velocity
@@ -208,9 +204,7 @@ def _collect(
     rng = np.random.RandomState(recipe.seed)
     env = gym.make(task.eval_env_id, **task.data_env_kwargs)
     collector = minari.DataCollector(env, step_data_callback=PointMazeStepData, record_infos=True)
-    controller = WaypointController(
-        maze_of(env), rng, recipe.p_gain, recipe.d_gain, recipe.waypoint_threshold
-    )
+    controller = WaypointController(maze_of(env), rng, recipe.p_gain, recipe.d_gain, recipe.waypoint_threshold)
     seed = recipe.seed
     obs, _ = collector.reset(seed=seed)
     dataset = None
@@ -251,9 +245,7 @@ def _create(
     rng: np.random.RandomState,
 ) -> Any:
     eval_env = make_env(task.name)
-    expert = WaypointController(
-        maze_of(eval_env), rng, recipe.p_gain, recipe.d_gain, recipe.waypoint_threshold
-    )
+    expert = WaypointController(maze_of(eval_env), rng, recipe.p_gain, recipe.d_gain, recipe.waypoint_threshold)
     dataset = collector.create_dataset(
         dataset_id=dataset_id,
         eval_env=eval_env,

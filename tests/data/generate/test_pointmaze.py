@@ -88,9 +88,7 @@ def test_existing_dataset_is_kept_unless_overwrite(empty_root: Path) -> None:
     with pytest.raises(DatasetExistsError, match="--overwrite"):
         generate_pointmaze("maze2d-large", recipe, progress=False)
     assert minari.load_dataset(dataset_id).total_steps == 300  # untouched
-    generate_pointmaze(
-        "maze2d-large", PointMazeRecipe(steps=400, ref_episodes=2), progress=False, overwrite=True
-    )
+    generate_pointmaze("maze2d-large", PointMazeRecipe(steps=400, ref_episodes=2), progress=False, overwrite=True)
     assert minari.load_dataset(dataset_id).total_steps == 400
     assert not (empty_root / STAGING_DIRNAME).exists()
 

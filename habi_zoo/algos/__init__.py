@@ -1,0 +1,1 @@
+"""The offline algorithms: DQL (diffusion policy), DV (diffusion planner), HI (habitual inference)."""

@@ -1,0 +1,67 @@
+"""DQL's hyperparameters (Wang et al. 2023, Diffusion-QL); defaults are the paper's locomotion values."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import ClassVar
+
+from habi_zoo.common.config import AlgoConfig
+
+REWARD_MODES = ("none", "cql_antmaze", "minus_one", "standardize")
+SELECTIONS = ("softmax", "argmax")
+
+
+@dataclass
+class DQLConfig(AlgoConfig):
+    algorithm: ClassVar[str] = "DQL"
+
+    learning_rate: float = 3e-4
+    """Actor learning rate (Adam)."""
+    critic_learning_rate: float = 3e-4
+    eta: float = 1.0
+    """Weight of the Q term in the actor loss: L = L_bc + eta * (-Q / |Q|.detach())."""
+    gamma: float = 0.99
+    tau: float = 0.005
+    """Polyak rate of the target critic, every step."""
+    n_diffusion_steps: int = 5
+    beta_schedule: str = "vp"
+    hidden_sizes: list[int] = field(default_factory=lambda: [256, 256, 256])
+    """Noise network (Mish MLP over [noisy action, time embedding, state])."""
+    critic_hidden_sizes: list[int] = field(default_factory=lambda: [256, 256, 256])
+    time_embedding_dim: int = 16
+    batch_size: int = 256
+    grad_norm: float = 9.0
+    """Max gradient norm of actor and critic; 0 disables clipping."""
+    max_q_backup: bool = False
+    """Target = min over heads of the max over ``n_backup_samples`` next actions."""
+    n_backup_samples: int = 10
+    ema_decay: float = 0.995
+    ema_start: int = 1000
+    """Before this step the EMA actor is a copy of the actor."""
+    ema_every: int = 5
+    reward_mode: str = "none"
+    """none | cql_antmaze ((r - 0.5) * 4) | minus_one (r - 1) | standardize ((r - mean) / std)."""
+    normalize_obs: bool = True
+    """Gaussian observation normalization (CleanDiffuser's choice; the original DQL uses raw states)."""
+    n_candidates: int = 50
+    """Actions sampled per decision; the critic picks one."""
+    selection: str = "softmax"
+    """softmax: sample by softmax(Q / temperature); argmax: the best. deterministic=True always takes argmax."""
+    temperature: float = 1.0
+    inference_actor: str = "ema"
+    """ema | online: which actor samples at inference (and for the critic's targets, always the EMA)."""
+    bf16: bool = False
+    """bfloat16 autocast for training forward passes on the CPU."""
+
+    def validate(self) -> None:
+        if self.reward_mode not in REWARD_MODES:
+            raise ValueError(f"reward_mode must be one of {REWARD_MODES}, got {self.reward_mode!r}")
+        if self.selection not in SELECTIONS:
+            raise ValueError(f"selection must be one of {SELECTIONS}, got {self.selection!r}")
+        if self.inference_actor not in ("ema", "online"):
+            raise ValueError(f"inference_actor must be 'ema' or 'online', got {self.inference_actor!r}")
+        for name in ("n_diffusion_steps", "batch_size", "n_candidates", "n_backup_samples", "ema_every"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
+        if self.temperature <= 0:
+            raise ValueError(f"temperature must be > 0, got {self.temperature}")

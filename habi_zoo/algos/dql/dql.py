@@ -1,0 +1,187 @@
+"""Diffusion-QL (Wang, Hunt & Zhou, ICLR 2023, https://arxiv.org/abs/2208.06193).
+
+A diffusion policy (T=5 VP-DDPM over actions, conditioned on the state) trained with the
+behaviour-cloning diffusion loss plus a Q-maximization term backpropagated through the whole
+reverse chain, and twin Q critics with Polyak targets. At inference N candidate actions are
+sampled and the critic picks one.
+"""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from stable_baselines3.common.utils import polyak_update
+from torch import nn
+
+from habi_zoo.algos.dql.config import DQLConfig
+from habi_zoo.algos.dql.inference import DecisionKernel
+from habi_zoo.algos.dql.policies import DQLPolicy
+from habi_zoo.common.base_class import OfflineAlgorithm
+from habi_zoo.common.ema import ema_update, hard_update
+from habi_zoo.diffusion.sampler import ddpm_sample, epsilon_loss
+from habi_zoo.diffusion.schedules import DiscreteSchedule
+
+
+class DQL(OfflineAlgorithm):
+    """Diffusion-QL. Hyperparameters: :class:`~habi_zoo.algos.dql.config.DQLConfig`.
+
+    Also a teacher for HI: :meth:`propose` returns N candidate actions per state with their values.
+    """
+
+    algorithm_name: ClassVar[str] = "DQL"
+    config_class = DQLConfig
+    policy_aliases: ClassVar[dict[str, type[nn.Module]]] = {"MlpPolicy": DQLPolicy}
+    config: DQLConfig
+    policy: DQLPolicy
+
+    def _build(self) -> None:
+        cfg = self.config
+        self.policy = DQLPolicy(
+            self.obs_dim, self.act_dim, cfg.hidden_sizes, cfg.critic_hidden_sizes, cfg.time_embedding_dim
+        ).to(self.device)
+        self.schedule = DiscreteSchedule.named(cfg.beta_schedule, cfg.n_diffusion_steps).to(self.device)
+        self.actor_optimizer = torch.optim.Adam(self.policy.actor.parameters(), lr=cfg.learning_rate)
+        self.critic_optimizer = torch.optim.Adam(self.policy.critic.parameters(), lr=cfg.critic_learning_rate)
+        self.n_candidates = cfg.n_candidates
+        self.selection = cfg.selection
+        self.temperature = cfg.temperature
+        self._train_tensors: dict[str, torch.Tensor] | None = None
+        self._kernel = DecisionKernel(self.policy, self.schedule, self.act_dim)
+
+    # ---- training ---------------------------------------------------------------------------
+
+    def _tensors(self) -> dict[str, torch.Tensor]:
+        """The dataset as normalized torch tensors, made once per dataset."""
+        if self._train_tensors is None:
+            data = self._require_dataset()
+            batch = data.transitions()
+            rewards = _shape_rewards(batch.rewards, self.config.reward_mode)
+
+            def tensor(x: np.ndarray) -> torch.Tensor:
+                return torch.as_tensor(np.ascontiguousarray(x), dtype=torch.float32, device=self.device)
+
+            self._train_tensors = {
+                "obs": tensor(self.obs_normalizer.normalize(batch.observations)),
+                "actions": tensor(self.scale_action(batch.actions)),
+                "rewards": tensor(rewards),
+                "next_obs": tensor(self.obs_normalizer.normalize(batch.next_observations)),
+                "not_done": tensor(1.0 - batch.terminals.astype(np.float32)),  # timeouts bootstrap
+            }
+        return self._train_tensors
+
+    def set_dataset(self, dataset: Any) -> None:
+        super().set_dataset(dataset)
+        self._train_tensors = None
+
+    def _sample_actions(self, actor: nn.Module, obs: torch.Tensor) -> torch.Tensor:
+        return ddpm_sample(actor, self.schedule, obs, self.act_dim, clip=1.0, generator=self._generator)
+
+    def train_step(self) -> dict[str, float]:
+        cfg, nets, data = self.config, self.policy, self._tensors()
+        idx = torch.randint(0, data["obs"].shape[0], (cfg.batch_size,), device=self.device, generator=self._generator)
+        obs, actions, rewards = data["obs"][idx], data["actions"][idx], data["rewards"][idx]
+        next_obs, not_done = data["next_obs"][idx], data["not_done"][idx]
+        autocast = torch.autocast(device_type=self.device.type, dtype=torch.bfloat16, enabled=cfg.bf16)
+
+        # ---- critic: r + gamma * min(Q1', Q2')(s', a'), a' from the EMA actor
+        with torch.no_grad(), autocast:
+            if cfg.max_q_backup:
+                k = cfg.n_backup_samples
+                repeated = next_obs.repeat_interleave(k, dim=0)
+                q1_next, q2_next = nets.critic_target(repeated, self._sample_actions(nets.actor_ema, repeated))
+                target_q = torch.minimum(q1_next.view(-1, k).max(1).values, q2_next.view(-1, k).max(1).values)
+            else:
+                target_q = nets.critic_target.q_min(next_obs, self._sample_actions(nets.actor_ema, next_obs))
+            target = rewards + not_done * cfg.gamma * target_q.float()
+        with autocast:
+            q1, q2 = nets.critic(obs, actions)
+        critic_loss = F.mse_loss(q1.float(), target) + F.mse_loss(q2.float(), target)
+        self.critic_optimizer.zero_grad(set_to_none=True)
+        critic_loss.backward()
+        self._clip(nets.critic)
+        self.critic_optimizer.step()
+
+        # ---- actor: diffusion BC loss + eta * normalized Q of actions from the full reverse chain
+        with autocast:
+            bc_loss = epsilon_loss(nets.actor, self.schedule, actions, obs, generator=self._generator)
+            new_actions = self._sample_actions(nets.actor, obs)
+            q1_new, q2_new = nets.critic(obs, new_actions)
+        q1_new, q2_new = q1_new.float(), q2_new.float()
+        coin = torch.rand((), device=self.device, generator=self._generator) < 0.5
+        q_loss = (
+            -q1_new.mean() / q2_new.abs().mean().detach() if coin else -q2_new.mean() / q1_new.abs().mean().detach()
+        )
+        actor_loss = bc_loss.float() + cfg.eta * q_loss
+        self.actor_optimizer.zero_grad(set_to_none=True)
+        actor_loss.backward()
+        self._clip(nets.actor)
+        self.actor_optimizer.step()
+
+        # ---- targets
+        step = self.num_timesteps + 1
+        if step % cfg.ema_every == 0:
+            if step < cfg.ema_start:
+                hard_update(nets.actor_ema, nets.actor)
+            else:
+                ema_update(nets.actor_ema, nets.actor, cfg.ema_decay)
+        polyak_update(nets.critic.parameters(), nets.critic_target.parameters(), cfg.tau)
+        return {
+            "critic_loss": critic_loss.item(),
+            "actor_loss": actor_loss.item(),
+            "bc_loss": bc_loss.item(),
+            "q_loss": q_loss.item(),
+            "q_mean": q1.detach().float().mean().item(),
+        }
+
+    def _clip(self, module: nn.Module) -> None:
+        if self.config.grad_norm > 0:
+            nn.utils.clip_grad_norm_(module.parameters(), self.config.grad_norm)
+
+    # ---- inference --------------------------------------------------------------------------
+
+    def _inference_actor(self) -> nn.Module:
+        return self.policy.actor_ema if self.config.inference_actor == "ema" else self.policy.actor
+
+    def _candidates(self, obs: torch.Tensor, n: int) -> tuple[torch.Tensor, torch.Tensor]:
+        """Normalized obs (B, obs_dim) -> actions in [-1, 1] (B, n, act_dim) and values (B, n)."""
+        return self._kernel(self._inference_actor(), obs, n, self._generator)  # type: ignore[arg-type]
+
+    def _predict_normalized(self, obs: torch.Tensor, deterministic: bool) -> torch.Tensor:
+        actions, values = self._candidates(obs, self.n_candidates)
+        if deterministic or self.selection == "argmax" or self.n_candidates == 1:
+            choice = values.argmax(dim=1)
+        else:
+            probs = torch.softmax(values / self.temperature, dim=1)
+            choice = torch.multinomial(probs, 1, generator=self._generator).squeeze(1)
+        return actions[torch.arange(actions.shape[0], device=actions.device), choice]
+
+    def propose(self, obs_batch: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """The teacher interface: flat observations (B, obs_dim) in observation units ->
+        candidate actions (B, n, act_dim) in action units and their values min(Q1', Q2') (B, n)."""
+        obs = np.asarray(obs_batch, dtype=np.float32)
+        if obs.ndim != 2 or obs.shape[1] != self.obs_dim:
+            raise ValueError(f"propose() expects flat observations of shape (B, {self.obs_dim}), got {obs.shape}")
+        with torch.inference_mode():
+            normalized = torch.from_numpy(self.obs_normalizer.normalize(obs)).to(self.device)
+            actions, values = self._candidates(normalized, n)
+        return self.unscale_action(actions.cpu().numpy()), values.cpu().numpy()
+
+    def _sampler_settings(self) -> dict[str, Any]:
+        return {
+            "n_candidates": self.n_candidates,
+            "selection": self.selection,
+            "temperature": self.temperature,
+        }
+
+
+def _shape_rewards(rewards: np.ndarray, mode: str) -> np.ndarray:
+    if mode == "cql_antmaze":
+        return (rewards - 0.5) * 4.0
+    if mode == "minus_one":
+        return rewards - 1.0
+    if mode == "standardize":
+        return (rewards - rewards.mean()) / max(float(rewards.std()), 1e-6)
+    return rewards

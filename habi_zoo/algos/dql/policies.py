@@ -1,0 +1,44 @@
+"""DQL's networks: the noise-prediction actor, its EMA copy, a twin critic and its target."""
+
+from __future__ import annotations
+
+import copy
+from collections.abc import Sequence
+
+import torch
+from torch import nn
+
+from habi_zoo.nn.critics import TwinQ
+from habi_zoo.nn.embeddings import TimeEmbedding
+from habi_zoo.nn.mlp import build_mlp
+
+
+class NoiseNet(nn.Module):
+    """eps(x_t, t, s): x_t (B, act_dim), t (B,) long, s (B, obs_dim) -> (B, act_dim)."""
+
+    def __init__(self, obs_dim: int, act_dim: int, hidden: Sequence[int], time_dim: int = 16) -> None:
+        super().__init__()
+        self.act_dim, self.time_dim = act_dim, time_dim
+        self.time_embedding = TimeEmbedding(time_dim)
+        self.net = build_mlp(act_dim + time_dim + obs_dim, hidden, act_dim, "mish")
+
+    def forward(self, x: torch.Tensor, t: torch.Tensor, obs: torch.Tensor) -> torch.Tensor:
+        return self.net(torch.cat([x, self.time_embedding(t), obs], dim=-1))
+
+
+class DQLPolicy(nn.Module):
+    """Every DQL network in one module, so one state_dict is the whole checkpoint."""
+
+    def __init__(
+        self,
+        obs_dim: int,
+        act_dim: int,
+        hidden: Sequence[int],
+        critic_hidden: Sequence[int],
+        time_dim: int = 16,
+    ) -> None:
+        super().__init__()
+        self.actor = NoiseNet(obs_dim, act_dim, hidden, time_dim)
+        self.actor_ema = copy.deepcopy(self.actor).requires_grad_(False)
+        self.critic = TwinQ(obs_dim, act_dim, critic_hidden)
+        self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)

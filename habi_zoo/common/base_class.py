@@ -1,0 +1,394 @@
+"""OfflineAlgorithm: the Stable-Baselines3 base of DQL, DV and HI, for learning from a fixed dataset.
+
+It keeps what SB3 users rely on - ``learn()`` with SB3 callbacks, logger and progress bar,
+``predict()``, ``set_random_seed``, ``evaluate_policy`` - and replaces what does not fit
+offline RL: spaces come from the dataset, a timestep is one gradient step, and checkpoints are
+the pickle-free zip of :mod:`habi_zoo.common.checkpoint`.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+from abc import abstractmethod
+from pathlib import Path
+from typing import Any, ClassVar, Self
+
+import numpy as np
+import torch
+from gymnasium import spaces
+from minari.serialization import deserialize_space, serialize_space
+from stable_baselines3.common import utils as sb3_utils
+from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.callbacks import (
+    BaseCallback,
+    CallbackList,
+    ConvertCallback,
+    ProgressBarCallback,
+)
+from stable_baselines3.common.type_aliases import MaybeCallback
+from torch import nn
+
+from habi_zoo.common.checkpoint import CheckpointError, load_state_strict, read_checkpoint, write_checkpoint
+from habi_zoo.common.config import AlgoConfig
+from habi_zoo.common.normalization import GaussianNormalizer
+from habi_zoo.common.policies import ObservationAdapter
+from habi_zoo.data.dataset import OfflineDataset, load_dataset
+
+
+class GradientStepProgressBar(ProgressBarCallback):
+    """SB3's progress bar, counting one gradient step per call (there is no training env)."""
+
+    def _on_step(self) -> bool:
+        self.pbar.update(1)
+        return True
+
+
+class OfflineAlgorithm(BaseAlgorithm):
+    """Base of the offline algorithms.
+
+    :param policy: ``"MlpPolicy"`` (the only alias) or a policy ``nn.Module`` class
+    :param dataset: a task name (``"maze2d-umaze"``), a Minari dataset id, or an OfflineDataset
+    :param env: optional evaluation env, only used by evaluation callbacks
+    :param device: ``"auto"``, ``"cpu"`` or ``"cuda"``
+    :param seed: seeds training (batches, noise) and the sampler used by ``predict()``
+    :param hyperparams: fields of the algorithm's config dataclass; unknown keys are an error
+    """
+
+    algorithm_name: ClassVar[str]
+    config_class: ClassVar[type[AlgoConfig]]
+    policy_aliases: ClassVar[dict[str, type[nn.Module]]] = {}  # type: ignore[assignment]
+
+    policy: nn.Module  # type: ignore[assignment]
+    observation_space: spaces.Space[Any]
+    action_space: spaces.Box
+
+    def __init__(
+        self,
+        policy: str | type[nn.Module],
+        dataset: str | OfflineDataset | None,
+        *,
+        env: Any = None,
+        device: torch.device | str = "auto",
+        seed: int | None = None,
+        tensorboard_log: str | None = None,
+        verbose: int = 0,
+        _init_setup_model: bool = True,
+        **hyperparams: Any,
+    ) -> None:
+        self.config = self.config_class.from_kwargs(hyperparams)
+        super().__init__(
+            policy=policy,  # type: ignore[arg-type]
+            env=None,
+            learning_rate=float(getattr(self.config, "learning_rate", 0.0)),
+            tensorboard_log=tensorboard_log,
+            verbose=verbose,
+            device=device,
+            seed=seed,
+        )
+        self.n_envs = 1
+        self.dataset: OfflineDataset | None = None
+        self.task_name: str | None = None
+        self.teacher_name: str | None = None
+        if env is not None:
+            try:  # lets EvalCallback see a training env of its own type
+                self.env = self._wrap_env(env, self.verbose)
+            except (NotImplementedError, ValueError, AssertionError):
+                self.env = None  # e.g. kitchen's nested Dict, which SB3's VecEnv rejects
+        if dataset is not None:
+            self.set_dataset(dataset)
+        elif _init_setup_model:
+            raise ValueError(
+                f"{type(self).__name__} needs a dataset: a task name, a Minari dataset id or an OfflineDataset"
+            )
+        if _init_setup_model:
+            self._setup_model()
+
+    # ---- data -------------------------------------------------------------------------------
+
+    def set_dataset(self, dataset: str | OfflineDataset) -> None:
+        """Attach the training data (spaces, key order and normalizer come from it)."""
+        if isinstance(dataset, str):
+            dataset = load_dataset(dataset)
+        if not isinstance(dataset, OfflineDataset):
+            raise TypeError(
+                f"dataset must be a task name, a Minari id or an OfflineDataset, got {type(dataset).__name__}"
+            )
+        if not isinstance(dataset.action_space, spaces.Box):
+            raise ValueError(f"{self.algorithm_name} needs a Box action space, got {dataset.action_space}")
+        normalizer = (
+            dataset.obs_normalizer if self._normalizes_observations() else _identity_normalizer(dataset.obs_dim)
+        )
+        if self.dataset is not None or hasattr(self, "adapter"):
+            self._check_same_spec(dataset)
+        self.dataset = dataset
+        self.task_name = dataset.task.name if dataset.task else None
+        self._set_spec(
+            dataset.observation_space,
+            dataset.action_space,
+            dataset.obs_keys,
+            normalizer,
+            dataset.dataset_id,
+            dataset.checksum,
+        )
+
+    def _set_spec(
+        self,
+        observation_space: spaces.Space[Any],
+        action_space: spaces.Box,
+        obs_keys: Any,
+        normalizer: GaussianNormalizer,
+        dataset_id: str,
+        dataset_checksum: str,
+    ) -> None:
+        self.observation_space = observation_space
+        self.action_space = action_space
+        self.adapter = ObservationAdapter(observation_space, obs_keys)
+        self.obs_keys = self.adapter.obs_keys
+        self.obs_normalizer = normalizer
+        self.dataset_id = dataset_id
+        self.dataset_checksum = dataset_checksum
+        self.obs_dim = self.adapter.obs_dim
+        self.act_dim = int(np.prod(action_space.shape))
+        self._act_low = action_space.low.astype(np.float32).reshape(-1)
+        self._act_high = action_space.high.astype(np.float32).reshape(-1)
+        if not (np.isfinite(self._act_low).all() and np.isfinite(self._act_high).all()):
+            raise ValueError(f"the action space must have finite bounds, got {action_space}")
+
+    def _check_same_spec(self, dataset: OfflineDataset) -> None:
+        if dataset.obs_dim != self.obs_dim or dataset.act_dim != self.act_dim or dataset.obs_keys != self.obs_keys:
+            raise ValueError(
+                f"dataset {dataset.dataset_id!r} (obs {dataset.obs_dim}, act {dataset.act_dim}, "
+                f"keys {dataset.obs_keys}) "
+                f"does not match the model (obs {self.obs_dim}, act {self.act_dim}, keys {self.obs_keys})"
+            )
+
+    def get_env(self) -> Any:
+        """The (vectorized) env SB3 callbacks see: the one given, else the task's evaluation env."""
+        if self.env is None and self.task_name is not None:
+            from habi_zoo.envs import make_env
+
+            try:
+                self.env = self._wrap_env(make_env(self.task_name), self.verbose)
+            except (NotImplementedError, ValueError, AssertionError):
+                return None  # e.g. kitchen's nested Dict, which SB3's VecEnvs reject
+        return self.env
+
+    def _normalizes_observations(self) -> bool:
+        return bool(getattr(self.config, "normalize_obs", True))
+
+    def _require_dataset(self) -> OfflineDataset:
+        if self.dataset is None:
+            raise RuntimeError(
+                f"this {self.algorithm_name} model has no dataset (it was loaded from a checkpoint); "
+                "call model.set_dataset(task_or_dataset) before learn()"
+            )
+        return self.dataset
+
+    # ---- actions ----------------------------------------------------------------------------
+
+    def scale_action(self, action: np.ndarray) -> np.ndarray:
+        """Action units -> [-1, 1]."""
+        return 2.0 * (action - self._act_low) / (self._act_high - self._act_low) - 1.0
+
+    def unscale_action(self, scaled: np.ndarray) -> np.ndarray:
+        """[-1, 1] -> action units."""
+        return self._act_low + 0.5 * (scaled + 1.0) * (self._act_high - self._act_low)
+
+    # ---- the model --------------------------------------------------------------------------
+
+    def _setup_model(self) -> None:
+        self.set_random_seed(self.seed)
+        self._generator = torch.Generator(device=self.device)
+        self._generator.manual_seed(self._base_seed)
+        self._build()
+
+    @property
+    def _base_seed(self) -> int:
+        return 0 if self.seed is None else int(self.seed)
+
+    def set_random_seed(self, seed: int | None = None) -> None:
+        super().set_random_seed(seed)
+        if seed is not None and hasattr(self, "_generator"):
+            self._generator.manual_seed(seed)
+
+    @abstractmethod
+    def _build(self) -> None:
+        """Create ``self.policy`` (an nn.Module holding every network) and the optimizers."""
+
+    @abstractmethod
+    def train_step(self) -> dict[str, float]:
+        """One gradient step on a batch from the dataset; returns the metrics to log."""
+
+    @abstractmethod
+    def _predict_normalized(self, obs: torch.Tensor, deterministic: bool) -> torch.Tensor:
+        """Normalized observations (B, obs_dim) -> actions in [-1, 1] (B, act_dim)."""
+
+    def _sampler_settings(self) -> dict[str, Any]:
+        """Inference settings saved in the checkpoint (e.g. the number of candidates)."""
+        return {}
+
+    def _apply_sampler_settings(self, settings: dict[str, Any]) -> None:
+        for key, value in settings.items():
+            setattr(self, key, value)
+
+    # ---- predict ----------------------------------------------------------------------------
+
+    def predict(
+        self,
+        observation: Any,
+        state: Any = None,
+        episode_start: Any = None,
+        deterministic: bool = False,
+    ) -> tuple[np.ndarray, Any]:
+        """Actions for one observation or a batch: ``(action, state)``, clipped to the action space.
+
+        A single observation gives (act_dim,), a batch of n gives (n, act_dim). Wrong shapes,
+        missing keys, NaN or inf raise ValueError. ``deterministic=True`` restarts the sampler
+        from the model's seed, so the same observation always gets the same action.
+        """
+        batch, single = self.adapter.to_batch(observation)
+        normalized = (batch - self.obs_normalizer.mean) / self.obs_normalizer.std
+        if deterministic:
+            self._generator.manual_seed(self._base_seed)
+        with torch.inference_mode():
+            scaled = self._predict_normalized(torch.from_numpy(normalized).to(self.device), deterministic)
+        actions = self.unscale_action(scaled.float().cpu().numpy())
+        np.clip(actions, self._act_low, self._act_high, out=actions)
+        actions = actions.reshape(-1, *self.action_space.shape)
+        return (actions[0] if single else actions), state
+
+    # ---- learn ------------------------------------------------------------------------------
+
+    def _init_callback(self, callback: MaybeCallback, progress_bar: bool = False) -> BaseCallback:
+        if isinstance(callback, list):
+            callback = CallbackList(callback)
+        if not isinstance(callback, BaseCallback):
+            callback = ConvertCallback(callback)
+        if progress_bar:
+            callback = CallbackList([callback, GradientStepProgressBar()])
+        callback.init_callback(self)
+        return callback
+
+    def learn(
+        self,
+        total_timesteps: int,
+        callback: MaybeCallback = None,
+        log_interval: int = 1000,
+        tb_log_name: str | None = None,
+        reset_num_timesteps: bool = True,
+        progress_bar: bool = False,
+    ) -> Self:
+        """Run ``total_timesteps`` gradient steps, logging ``train/...`` every ``log_interval`` steps."""
+        self._require_dataset()
+        if total_timesteps < 1:
+            raise ValueError(f"total_timesteps must be >= 1, got {total_timesteps}")
+        self.start_time = time.time_ns()
+        if reset_num_timesteps:
+            self.num_timesteps = 0
+            self._n_updates = 0
+        else:
+            total_timesteps += self.num_timesteps
+        self._total_timesteps = total_timesteps
+        self._num_timesteps_at_start = self.num_timesteps
+        if not self._custom_logger:
+            self._logger = sb3_utils.configure_logger(
+                self.verbose, self.tensorboard_log, tb_log_name or self.algorithm_name, reset_num_timesteps
+            )
+        callback = self._init_callback(callback, progress_bar)
+        callback.on_training_start(locals(), globals())
+        self.policy.train()
+        while self.num_timesteps < total_timesteps:
+            metrics = self.train_step()
+            self.num_timesteps += 1
+            self._n_updates += 1
+            self._current_progress_remaining = 1.0 - self.num_timesteps / total_timesteps
+            for key, value in metrics.items():
+                self.logger.record_mean(f"train/{key}", value)
+            callback.update_locals(locals())
+            if not callback.on_step():
+                break
+            if log_interval > 0 and self.num_timesteps % log_interval == 0:
+                self._dump_logs()
+        if log_interval > 0 and self.num_timesteps % log_interval != 0:
+            self._dump_logs()
+        callback.on_training_end()
+        self.policy.eval()
+        return self
+
+    def _dump_logs(self) -> None:
+        elapsed = max((time.time_ns() - self.start_time) / 1e9, sys.float_info.epsilon)
+        self.logger.record("time/gradient_steps", self.num_timesteps)
+        self.logger.record("time/steps_per_second", int((self.num_timesteps - self._num_timesteps_at_start) / elapsed))
+        self.logger.record("time/time_elapsed", int(elapsed), exclude="tensorboard")
+        self.logger.dump(step=self.num_timesteps)
+
+    # ---- save / load ------------------------------------------------------------------------
+
+    def _checkpoint_config(self) -> dict[str, Any]:
+        return {
+            "algorithm": self.algorithm_name,
+            "hyperparameters": self.config.to_dict(),
+            "observation_space": serialize_space(self.observation_space),
+            "action_space": serialize_space(self.action_space),
+            "obs_keys": list(self.obs_keys) if self.obs_keys else None,
+            "normalizer": self.obs_normalizer.to_dict(),
+            "sampler": self._sampler_settings(),
+            "dataset": {"id": self.dataset_id, "checksum": self.dataset_checksum},
+            "task": self.task_name,
+            "teacher_name": self.teacher_name,
+            "seed": self.seed,
+            "num_timesteps": self.num_timesteps,
+        }
+
+    def save(self, path: str | os.PathLike[str], exclude: Any = None, include: Any = None) -> None:  # type: ignore[override]
+        """Write the checkpoint zip (``.zip`` is added to a name without suffix)."""
+        write_checkpoint(path, self._checkpoint_config(), self.policy.state_dict())
+
+    @classmethod
+    def load(  # type: ignore[override]
+        cls,
+        path: str | os.PathLike[str],
+        env: Any = None,
+        device: torch.device | str = "auto",
+        **sampler_overrides: Any,
+    ) -> Self:
+        """Load a checkpoint written by :meth:`save`; ``sampler_overrides`` change inference settings."""
+        path = Path(path)
+        if not path.exists() and path.suffix != ".zip" and path.with_suffix(".zip").exists():
+            path = path.with_suffix(".zip")
+        config, tensors = read_checkpoint(path, device="cpu", expected_algorithm=cls.algorithm_name)
+        try:
+            model = cls(
+                "MlpPolicy",
+                None,
+                env=env,
+                device=device,
+                seed=config["seed"],
+                _init_setup_model=False,
+                **config["hyperparameters"],
+            )
+            model._set_spec(
+                deserialize_space(config["observation_space"]),
+                deserialize_space(config["action_space"]),
+                config["obs_keys"],
+                GaussianNormalizer.from_dict(config["normalizer"]),
+                config["dataset"]["id"],
+                config["dataset"]["checksum"],
+            )
+        except (KeyError, TypeError, ValueError) as exc:
+            raise CheckpointError(f"{path}: config.json is incomplete or invalid: {exc}") from exc
+        model.teacher_name = config.get("teacher_name")
+        model.task_name = config.get("task")
+        model._setup_model()
+        load_state_strict(model.policy, tensors, str(path))
+        model.policy.to(model.device)
+        model.policy.eval()
+        model.num_timesteps = int(config.get("num_timesteps", 0))
+        model._apply_sampler_settings({**config.get("sampler", {}), **sampler_overrides})
+        return model
+
+
+def _identity_normalizer(dim: int) -> GaussianNormalizer:
+    return GaussianNormalizer(np.zeros(dim, np.float32), np.ones(dim, np.float32))

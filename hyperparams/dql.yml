@@ -1,0 +1,68 @@
+# DQL (Diffusion-QL) hyperparameters per task: keys are the fields of habi_zoo.algos.dql.DQLConfig
+# plus n_timesteps (gradient steps). Each entry holds the values of the official DQL repository
+# (main.py; 1 epoch = 1000 steps); the `cpu:` blocks are overrides that fit a 2-core CPU
+# (`--profile cpu`, the default of the zoo scripts). Measured on this machine, one torch thread:
+# the paper-size nets train at about 17 gradient steps/s, 3x128 nets at about 35/s
+# (benchmarks/dql_speed.py, docs/benchmarks.md).
+
+default:
+  n_timesteps: 2000000          # 2000 epochs (locomotion)
+  learning_rate: 3.0e-4
+  critic_learning_rate: 3.0e-4
+  eta: 1.0
+  gamma: 0.99
+  tau: 0.005
+  n_diffusion_steps: 5
+  beta_schedule: vp
+  hidden_sizes: [256, 256, 256]
+  critic_hidden_sizes: [256, 256, 256]
+  batch_size: 256
+  grad_norm: 9.0
+  max_q_backup: false
+  ema_decay: 0.995
+  ema_start: 1000
+  ema_every: 5
+  reward_mode: none
+  n_candidates: 50
+  selection: softmax            # the original: multinomial(softmax(Q_target)), temperature 1
+  temperature: 1.0
+  cpu:
+    n_timesteps: 30000
+
+# Maze2d has no DQL configuration in the official repository (the paper habitizes DV there).
+# Chosen: the locomotion optimizer settings (lr 3e-4, eta 1), grad_norm 5 (the middle of the
+# published 1-10 range), 1M steps as for antmaze; the CPU profile uses 3x128 nets because the
+# state is only 6-d (observation + desired_goal).
+maze2d-umaze: &maze2d
+  n_timesteps: 1000000
+  grad_norm: 5.0
+  cpu:
+    n_timesteps: 20000
+    hidden_sizes: [128, 128, 128]
+    critic_hidden_sizes: [128, 128, 128]
+maze2d-medium: *maze2d
+maze2d-large: *maze2d
+
+halfcheetah-medium: {grad_norm: 9.0}
+halfcheetah-medium-replay: {grad_norm: 2.0}
+halfcheetah-medium-expert: {grad_norm: 7.0}
+hopper-medium: {grad_norm: 9.0}
+hopper-medium-replay: {grad_norm: 4.0}
+hopper-medium-expert: {grad_norm: 5.0}
+walker2d-medium: {grad_norm: 1.0}
+walker2d-medium-replay: {grad_norm: 4.0}
+walker2d-medium-expert: {grad_norm: 5.0}
+
+kitchen-complete: {n_timesteps: 250000, eta: 0.005, grad_norm: 9.0}
+kitchen-partial: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0}
+kitchen-mixed: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0}
+
+# AntMaze: CQL's reward shaping (r - 0.5) * 4 and the max-Q backup over 10 next actions.
+antmaze-medium-play:
+  {n_timesteps: 1000000, learning_rate: 1.0e-3, eta: 2.0, max_q_backup: true, grad_norm: 2.0, reward_mode: cql_antmaze}
+antmaze-medium-diverse:
+  {n_timesteps: 1000000, eta: 3.0, max_q_backup: true, grad_norm: 1.0, reward_mode: cql_antmaze}
+antmaze-large-play:
+  {n_timesteps: 1000000, eta: 4.5, max_q_backup: true, grad_norm: 10.0, reward_mode: cql_antmaze}
+antmaze-large-diverse:
+  {n_timesteps: 1000000, eta: 3.5, max_q_backup: true, grad_norm: 7.0, reward_mode: cql_antmaze}

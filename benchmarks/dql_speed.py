@@ -46,7 +46,7 @@ def random_dataset(obs_dim: int, act_dim: int, n: int = 5000) -> OfflineDataset:
     )
 
 
-def median_seconds(fn, calls: int, repeats: int = 3) -> float:  # type: ignore[no-untyped-def]
+def median_seconds(fn, calls: int, repeats: int = 5) -> float:  # type: ignore[no-untyped-def]
     per_repeat = []
     for _ in range(repeats):
         start = time.perf_counter()
@@ -60,7 +60,7 @@ def measure(obs_dim: int, act_dim: int, hidden: list[int], calls: int, train_ste
     """(seconds per single-observation decision, batch-64 decisions/s, training steps/s)."""
     model = DQL("MlpPolicy", random_dataset(obs_dim, act_dim), seed=0, hidden_sizes=hidden, critic_hidden_sizes=hidden)
     one, batch = np.zeros(obs_dim, np.float32), np.zeros((64, obs_dim), np.float32)
-    for _ in range(30):
+    for _ in range(100):  # warm-up: allocator, caches, lazy init
         model.predict(one, deterministic=True)
     latency = median_seconds(lambda: model.predict(one, deterministic=True), calls)
     batched = median_seconds(lambda: model.predict(batch, deterministic=True), max(calls // 20, 5))

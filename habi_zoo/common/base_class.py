@@ -105,6 +105,17 @@ class OfflineAlgorithm(BaseAlgorithm):
         if _init_setup_model:
             self._setup_model()
 
+    @classmethod
+    def zoo_hyperparams(cls, task: str, profile: str = "cpu") -> tuple[dict[str, Any], int]:
+        """(constructor kwargs, n_timesteps) for ``task`` from ``hyperparams/<algo>.yml``.
+
+        ``profile="paper"`` gives the published values, ``"cpu"`` the overrides that fit a 2-core CPU.
+        """
+        from habi_zoo.common.hyperparams import load_hyperparams, split_zoo_keys
+
+        kwargs, zoo = split_zoo_keys(load_hyperparams(cls.algorithm_name.lower(), task, cls.config_class, profile))
+        return kwargs, int(zoo["n_timesteps"])
+
     # ---- data -------------------------------------------------------------------------------
 
     def set_dataset(self, dataset: str | OfflineDataset) -> None:

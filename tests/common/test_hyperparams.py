@@ -35,3 +35,11 @@ def test_unknown_keys_and_tasks_are_errors(tmp_path: Path) -> None:
         load_hyperparams("dql", "hopper-medium", DQLConfig, directory=tmp_path)
     with pytest.raises(ValueError, match="profile must be one of"):
         load_hyperparams("dql", "hopper-medium", DQLConfig, profile="gpu")
+
+
+def test_algorithm_reads_its_zoo_hyperparameters() -> None:
+    from habi_zoo import DQL
+
+    kwargs, n_timesteps = DQL.zoo_hyperparams("kitchen-partial", profile="paper")
+    assert kwargs["eta"] == 0.005 and n_timesteps == 1_000_000
+    DQL.config_class.from_kwargs(kwargs)

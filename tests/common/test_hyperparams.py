@@ -25,7 +25,7 @@ def test_profiles_merge_default_task_and_cpu_blocks() -> None:
 
 def test_unknown_keys_and_tasks_are_errors(tmp_path: Path) -> None:
     (tmp_path / "dql.yml").write_text("default:\n  learning_rat: 1.0e-3\n")
-    with pytest.raises(ValueError, match="unknown hyperparameter 'learning_rat'. Did you mean: learning_rate"):
+    with pytest.raises(ValueError, match=r"unknown hyperparameter 'learning_rat'. Did you mean: learning_rate"):
         load_hyperparams("dql", "hopper-medium", DQLConfig, directory=tmp_path)
     (tmp_path / "dql.yml").write_text("default: {}\nhoper-medium: {eta: 1.0}\n")
     with pytest.raises(UnknownTaskError, match="hopper-medium"):

@@ -146,7 +146,7 @@ def test_propose_is_the_teacher_interface() -> None:
 
 
 def test_construction_errors(tmp_path: Path) -> None:
-    with pytest.raises(ValueError, match="unknown DQL hyperparameter 'etta'. Did you mean: eta"):
+    with pytest.raises(ValueError, match=r"unknown DQL hyperparameter 'etta'. Did you mean: eta"):
         DQL("MlpPolicy", dict_dataset(), etta=1.0)
     with pytest.raises(ValueError, match="reward_mode must be one of"):
         DQL("MlpPolicy", dict_dataset(), reward_mode="sparse")

@@ -181,7 +181,7 @@ class OfflineAlgorithm(BaseAlgorithm):
             from habi_zoo.envs import make_env
 
             try:
-                self.env = self._wrap_env(make_env(self.task_name), self.verbose)
+                self.env = self._wrap_env(make_env(self.task_name), self.verbose)  # type: ignore[arg-type]
             except (NotImplementedError, ValueError, AssertionError):
                 return None  # e.g. kitchen's nested Dict, which SB3's VecEnvs reject
         return self.env

@@ -3,5 +3,6 @@
 __version__ = "0.1.0"
 
 from habi_zoo.algos.dql import DQL
+from habi_zoo.algos.dv import DV
 
-__all__ = ["DQL", "__version__"]
+__all__ = ["DQL", "DV", "__version__"]

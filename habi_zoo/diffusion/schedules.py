@@ -87,3 +87,21 @@ class DiscreteSchedule:
 
     def to(self, device: torch.device | str) -> DiscreteSchedule:
         return DiscreteSchedule(**{k: getattr(self, k).to(device) for k in self.__dataclass_fields__})
+
+
+@dataclass(frozen=True)
+class ContinuousVP:
+    """Continuous-time VP schedule with a linear beta(t): log alpha(t) = -(b1 - b0) t^2 / 4 - b0 t / 2.
+
+    x_t = alpha(t) x0 + sigma(t) eps with sigma = sqrt(1 - alpha^2), t in [t_min, 1].
+    """
+
+    beta_min: float = 0.1
+    beta_max: float = 20.0
+    t_min: float = 1e-3
+
+    def alpha(self, t: torch.Tensor) -> torch.Tensor:
+        return torch.exp(-(self.beta_max - self.beta_min) * t**2 / 4 - self.beta_min * t / 2)
+
+    def sigma(self, t: torch.Tensor) -> torch.Tensor:
+        return torch.sqrt(1.0 - self.alpha(t) ** 2)

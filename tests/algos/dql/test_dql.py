@@ -167,3 +167,11 @@ def test_golden_checkpoint_keeps_predicting_the_same_actions() -> None:
     obs = {k: np.asarray(v) for k, v in expected["observations"].items()}
     actions, _ = model.predict(obs, deterministic=True)
     np.testing.assert_allclose(actions, np.asarray(expected["actions"]), atol=1e-5)
+
+
+def test_tensorboard_and_stdout_logging(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    model = DQL("MlpPolicy", dict_dataset(), seed=0, tensorboard_log=str(tmp_path), verbose=1, **TINY)
+    model.learn(10, log_interval=5, tb_log_name="tiny")
+    assert list((tmp_path / "tiny_1").glob("events.out.tfevents.*"))
+    out = capsys.readouterr().out
+    assert "train/" in out and "critic_loss" in out

@@ -1,0 +1,4 @@
+from habi_zoo.algos.dv.config import DVConfig
+from habi_zoo.algos.dv.dv import DV
+
+__all__ = ["DV", "DVConfig"]

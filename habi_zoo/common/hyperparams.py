@@ -18,7 +18,7 @@ from habi_zoo.common.config import AlgoConfig
 from habi_zoo.data.tasks import TASKS, get_task
 from habi_zoo.resources import hyperparams_dir
 
-ZOO_KEYS = {"n_timesteps": "gradient steps to train for"}
+ZOO_KEYS = {"n_timesteps": "gradient steps to train for", "teacher_algo": "the algorithm HI habitizes (dql or dv)"}
 PROFILES = ("paper", "cpu")
 
 

@@ -1,0 +1,62 @@
+"""HI's hyperparameters (Habitual Inference, the Habi paper's student); defaults are the paper's."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import ClassVar
+
+from habi_zoo.common.config import AlgoConfig
+
+
+@dataclass
+class HIConfig(AlgoConfig):
+    algorithm: ClassVar[str] = "HI"
+
+    latent_dim: int = 256
+    hidden_size: int = 256
+    """Width of prior, posterior, decoder and critic layers."""
+    learning_rate: float = 3e-4
+    batch_size: int = 256
+    sigma_min: float = 0.01
+    """sigma = softplus(raw) + sigma_min."""
+    kl_target: float = 1.0
+    """Target of the adaptive beta: log beta follows -log beta * (log10 KL - log10 kl_target)."""
+    beta_init: float = 1e-6
+    beta_learning_rate: float = 3e-4
+    fixed_beta: float | None = None
+    """Ablation: a constant KL weight instead of the adaptive one."""
+    use_critic: bool = True
+    """Train the latent critic Q(z, a); without it inference keeps the first prior sample."""
+    critic_learning_rate: float = 3e-4
+    n_candidates: int = 5
+    """Prior samples per decision; the critic keeps the best (1 = HI without critic)."""
+    label_candidates: int = 50
+    """Teacher candidates per labeled state; the best is the habit's target a*."""
+    label_stored: int = 20
+    """Candidates (with their values) kept per state to train the critic."""
+    label_batch_size: int = 256
+    max_states: int | None = None
+    """Label a random subset of this many dataset states (recorded), for slow teachers."""
+    label_seed: int = 0
+    normalize_obs: bool = True
+
+    def validate(self) -> None:
+        for name in (
+            "latent_dim",
+            "hidden_size",
+            "batch_size",
+            "n_candidates",
+            "label_candidates",
+            "label_stored",
+            "label_batch_size",
+        ):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
+        if self.label_stored > self.label_candidates:
+            raise ValueError(
+                f"label_stored ({self.label_stored}) cannot exceed label_candidates ({self.label_candidates})"
+            )
+        if self.max_states is not None and self.max_states < 1:
+            raise ValueError(f"max_states must be >= 1 or None, got {self.max_states}")
+        if self.fixed_beta is not None and self.fixed_beta < 0:
+            raise ValueError(f"fixed_beta must be >= 0, got {self.fixed_beta}")

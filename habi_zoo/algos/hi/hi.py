@@ -1,0 +1,299 @@
+"""HI: Habitual Inference, the Habi paper's fast student of a slow DQL or DV teacher.
+
+Stage 1 labels dataset states with the teacher (N=50 candidates, their values, the best a*).
+Stage 2 trains a prior p(z|s), a posterior q(z|s,a*) and a decoder on
+MSE(decoder(z_q), a*) + beta KL(q || p) with an adaptive beta, and a latent critic Q(z, a) on the
+teacher's values. A decision samples N latents from the prior, decodes them and keeps the action
+the critic likes best.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+from typing import Any, ClassVar
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from habi_zoo.algos.hi.config import HIConfig
+from habi_zoo.algos.hi.inference import HabitKernel
+from habi_zoo.algos.hi.labeling import (
+    Labels,
+    Teacher,
+    cache_key,
+    default_cache_dir,
+    label_states,
+    select_states,
+    teacher_fingerprint,
+)
+from habi_zoo.algos.hi.onnx_kernel import OnnxHabit
+from habi_zoo.algos.hi.policies import HIPolicy
+from habi_zoo.common.base_class import OfflineAlgorithm
+
+# Batches up to this size decide in ONNX Runtime, larger ones with lean PyTorch ops (measured:
+# habi_zoo/algos/hi/onnx_kernel.py, benchmarks/hi_speed.py).
+ONNX_MAX_BATCH = 8
+NOISE_BLOCK = 256
+
+
+def load_teacher(teacher: Any, device: torch.device | str = "auto") -> Any:
+    """A teacher object as given, or the DQL/DV checkpoint at a path (its algorithm read from the file)."""
+    if isinstance(teacher, Teacher):
+        return teacher
+    if isinstance(teacher, str | os.PathLike):
+        path = Path(teacher)
+        if not path.exists():
+            raise FileNotFoundError(
+                f"teacher {str(teacher)!r} is neither a file nor a known checkpoint; pass a DQL/DV checkpoint path "
+                "or a teacher object with propose(obs_batch, n)"
+            )
+        from habi_zoo.algos.dql import DQL
+        from habi_zoo.algos.dv import DV
+        from habi_zoo.common.checkpoint import read_checkpoint
+
+        algorithm = read_checkpoint(path)[0].get("algorithm")
+        classes = {"DQL": DQL, "DV": DV}
+        if algorithm not in classes:
+            raise ValueError(f"{path} holds a {algorithm!r} model; a teacher must be DQL or DV")
+        return classes[algorithm].load(path, device=device)
+    raise TypeError(
+        f"teacher must implement propose(obs_batch, n) or be a checkpoint path, got {type(teacher).__name__}"
+    )
+
+
+class HI(OfflineAlgorithm):
+    """Habitual Inference. Hyperparameters: :class:`~habi_zoo.algos.hi.config.HIConfig`.
+
+    :param teacher: an object with ``propose(obs_batch, n)`` (a DQL or DV model), or a checkpoint path
+    :param teacher_name: the teacher's registry name, recorded in the checkpoint
+    :param label_cache: folder of the label cache (default ``~/.cache/habi-zoo/labels``); None disables it
+    """
+
+    algorithm_name: ClassVar[str] = "HI"
+    config_class = HIConfig
+    policy_aliases: ClassVar[dict[str, type[nn.Module]]] = {"MlpPolicy": HIPolicy}
+    config: HIConfig
+    policy: HIPolicy
+
+    def __init__(
+        self,
+        policy: Any,
+        dataset: Any,
+        *,
+        teacher: Any = None,
+        teacher_name: str | None = None,
+        label_cache: str | os.PathLike[str] | bool | None = True,
+        **kwargs: Any,
+    ) -> None:
+        self.teacher = load_teacher(teacher) if teacher is not None else None
+        self.labels: Labels | None = None
+        self.label_cache = default_cache_dir() if label_cache is True else (Path(label_cache) if label_cache else None)
+        super().__init__(policy, dataset, **kwargs)
+        if teacher_name is None and isinstance(teacher, str | os.PathLike):
+            teacher_name = Path(teacher).stem  # registry names are checkpoint file stems
+        self.teacher_name = teacher_name
+        if (
+            self.teacher is not None
+            and hasattr(self.teacher, "obs_dim")
+            and self.dataset is not None
+            and self.teacher.obs_dim != self.obs_dim
+        ):
+            raise ValueError(f"the teacher sees {self.teacher.obs_dim}-d observations, the dataset has {self.obs_dim}")
+
+    def _build(self) -> None:
+        cfg = self.config
+        self.policy = HIPolicy(
+            self.obs_dim, self.act_dim, cfg.latent_dim, cfg.hidden_size, cfg.sigma_min, cfg.beta_init
+        ).to(self.device)
+        nets = self.policy
+        self.optimizer = torch.optim.Adam(
+            [*nets.prior.parameters(), *nets.posterior.parameters(), *nets.decoder.parameters()], lr=cfg.learning_rate
+        )
+        self.critic_optimizer = torch.optim.Adam(nets.critic.parameters(), lr=cfg.critic_learning_rate)
+        self.beta_optimizer = torch.optim.Adam([nets.log_beta], lr=cfg.beta_learning_rate)
+        self.n_candidates = cfg.n_candidates
+        self._kernel: HabitKernel | None = None
+        self._kernel_step = -1
+        self._onnx: OnnxHabit | None = None
+        self._onnx_key: tuple[int, bool] = (-1, True)
+        self._rng = np.random.default_rng(self._base_seed)
+        self._noise_block = np.empty((0, 0, 0), np.float32)
+        self._noise_used = 0
+        self._fixed_noise: dict[tuple[int, int, int], np.ndarray] = {}
+        self._train: dict[str, torch.Tensor] | None = None
+
+    # ---- stage 1 ----------------------------------------------------------------------------
+
+    def label(self, progress: bool = True) -> Labels:
+        """Label the dataset's states with the teacher (cached and resumable); returns the labels."""
+        cfg, data = self.config, self._require_dataset()
+        if self.teacher is None:
+            raise RuntimeError("HI needs a teacher to label its dataset: HI(policy, dataset, teacher=...)")
+        transition_states = data.obs_index  # the states actions are taken in
+        chosen = select_states(len(transition_states), cfg.max_states, cfg.label_seed)
+        settings = {
+            "n": cfg.label_candidates,
+            "stored": cfg.label_stored,
+            "max_states": cfg.max_states,
+            "seed": cfg.label_seed,
+        }
+        key = cache_key(teacher_fingerprint(self.teacher), data.checksum, settings)
+        self.labels = label_states(
+            self.teacher,
+            data.observations,
+            transition_states[chosen],
+            cfg.label_candidates,
+            cfg.label_stored,
+            cfg.label_batch_size,
+            self.label_cache,
+            key,
+            progress,
+        )
+        self._train = None
+        return self.labels
+
+    # ---- stage 2 ----------------------------------------------------------------------------
+
+    def _training_data(self) -> dict[str, torch.Tensor]:
+        if self._train is None:
+            labels = self.labels if self.labels is not None else self.label(progress=self.verbose > 0)
+            data = self._require_dataset()
+
+            def tensor(x: np.ndarray) -> torch.Tensor:
+                return torch.as_tensor(np.ascontiguousarray(x), dtype=torch.float32, device=self.device)
+
+            values = labels.values
+            mean, std = float(values.mean()), max(float(values.std()), 1e-6)
+            self._train = {
+                "obs": tensor(self.obs_normalizer.normalize(data.observations[labels.state_index])),
+                "best": tensor(self.scale_action(labels.best_actions)),
+                "candidates": tensor(self.scale_action(labels.actions)),
+                "values": tensor((values - mean) / std),  # the critic only ranks; standardize its targets
+            }
+        return self._train
+
+    def train_step(self) -> dict[str, float]:
+        cfg, nets, data = self.config, self.policy, self._training_data()
+        g = self._generator
+        idx = torch.randint(0, data["obs"].shape[0], (cfg.batch_size,), device=self.device, generator=g)
+        obs, best = data["obs"][idx], data["best"][idx]
+
+        prior_mu, prior_sigma = nets.prior(obs)
+        post_mu, post_sigma = nets.posterior(torch.cat([obs, best], dim=-1))
+        z = post_mu + post_sigma * torch.randn(post_mu.shape, device=self.device, generator=g)
+        recon = F.mse_loss(nets.decoder(z), best)
+        kl = (
+            (
+                torch.log(prior_sigma / post_sigma)
+                + (post_sigma**2 + (post_mu - prior_mu) ** 2) / (2 * prior_sigma**2)
+                - 0.5
+            )
+            .sum(dim=-1)
+            .mean()
+        )
+        beta = torch.tensor(cfg.fixed_beta) if cfg.fixed_beta is not None else nets.log_beta.exp().detach()
+        loss = recon + beta * kl
+        self.optimizer.zero_grad(set_to_none=True)
+        loss.backward()
+        self.optimizer.step()
+
+        if cfg.fixed_beta is None:  # log beta grows while KL > target, shrinks while KL < target
+            beta_loss = -nets.log_beta * (math.log10(max(kl.item(), 1e-12)) - math.log10(cfg.kl_target))
+            self.beta_optimizer.zero_grad(set_to_none=True)
+            beta_loss.backward()
+            self.beta_optimizer.step()
+        metrics = {"recon": recon.item(), "kl": kl.item(), "beta": float(beta)}
+
+        if cfg.use_critic:
+            k = data["candidates"].shape[1]
+            pick = torch.randint(0, k, (cfg.batch_size,), device=self.device, generator=g)
+            action, target = data["candidates"][idx, pick], data["values"][idx, pick]
+            with torch.no_grad():
+                mu, sigma = nets.posterior(torch.cat([obs, action], dim=-1))
+                z_c = mu + sigma * torch.randn(mu.shape, device=self.device, generator=g)
+            critic_loss = F.mse_loss(nets.critic(z_c, action), target)
+            self.critic_optimizer.zero_grad(set_to_none=True)
+            critic_loss.backward()
+            self.critic_optimizer.step()
+            metrics["critic"] = critic_loss.item()
+        return metrics
+
+    # ---- inference --------------------------------------------------------------------------
+
+    def _noise(self, batch: int, deterministic: bool = False) -> np.ndarray:
+        """Latent noise (B, N, latent) float32 from the model's NumPy generator.
+
+        Random draws come NOISE_BLOCK decisions at a time (one draw call costs 12-20 us inside a
+        decision loop, a slice of a block well under 1 us). ``deterministic`` returns the first
+        B decisions' worth of the seeded stream, cached per shape.
+        """
+        shape = (self.n_candidates, self.config.latent_dim)
+        if deterministic:
+            key = (batch, *shape)
+            if key not in self._fixed_noise:
+                self._fixed_noise[key] = np.random.default_rng(self._base_seed).standard_normal(key, dtype=np.float32)
+            return self._fixed_noise[key]
+        if self._noise_block.shape[1:] != shape or self._noise_used + batch > self._noise_block.shape[0]:
+            rest = self._noise_block[self._noise_used :] if self._noise_block.shape[1:] == shape else None
+            fresh = self._rng.standard_normal((max(NOISE_BLOCK, batch), *shape), dtype=np.float32)
+            self._noise_block, self._noise_used = (fresh if rest is None else np.concatenate([rest, fresh])), 0
+        noise = self._noise_block[self._noise_used : self._noise_used + batch]
+        self._noise_used += batch
+        return noise
+
+    def _batch_noise(self, batch: int, deterministic: bool) -> torch.Tensor:
+        """Noise for large batches from the torch generator: torch.randn draws 100 x 5 x 256 values in
+        0.34 ms here, NumPy in 1.2 ms. ``deterministic`` restarts the generator from the model's seed."""
+        generator = self._generator if self._generator.device.type == "cpu" else torch.Generator().manual_seed(0)
+        if deterministic:
+            generator.manual_seed(self._base_seed)
+        return torch.randn((batch, self.n_candidates, self.config.latent_dim), generator=generator)
+
+    def set_random_seed(self, seed: int | None = None) -> None:
+        super().set_random_seed(seed)
+        if seed is not None and hasattr(self, "_fixed_noise"):
+            self._rng = np.random.default_rng(seed)
+            self._fixed_noise.clear()
+            self._noise_block = np.empty((0, 0, 0), np.float32)
+
+    def kernel(self) -> HabitKernel:
+        """The decision kernel, rebuilt when the weights have changed (after training or loading)."""
+        if self._kernel is None or self._kernel_step != self.num_timesteps:
+            self._kernel, self._kernel_step = HabitKernel(self.policy), self.num_timesteps
+        return self._kernel
+
+    def onnx_habit(self) -> OnnxHabit:
+        """The ONNX Runtime kernel, re-exported when the weights or ``use_critic`` changed."""
+        key = (self.num_timesteps, self.config.use_critic)
+        if self._onnx is None or self._onnx_key != key:
+            scaling = (self.obs_normalizer.mean, self.obs_normalizer.std, self._act_low, self._act_high)
+            self._onnx = OnnxHabit(self.policy, self.config.use_critic, self.obs_dim, self.config.latent_dim, scaling)
+            self._onnx_key = key
+        return self._onnx
+
+    def _predict_normalized(self, obs: torch.Tensor, deterministic: bool) -> torch.Tensor:
+        noise = self._batch_noise(obs.shape[0], deterministic)
+        return self.kernel().decide_torch(obs.cpu(), noise, self.config.use_critic)
+
+    def predict(
+        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
+    ) -> tuple[np.ndarray, Any]:
+        """As :meth:`OfflineAlgorithm.predict`; small batches run the NumPy kernel, large ones PyTorch."""
+        batch, single = self.adapter.to_batch(observation)
+        if batch.shape[0] <= ONNX_MAX_BATCH:  # normalization, unscaling and clipping happen inside the graph
+            actions = self.onnx_habit()(batch, self._noise(batch.shape[0], deterministic))
+        else:
+            normalized = (batch - self.obs_normalizer.mean) / self.obs_normalizer.std
+            with torch.inference_mode():
+                scaled = self._predict_normalized(torch.from_numpy(normalized), deterministic)
+            actions = self.unscale_action(scaled.numpy())
+            np.clip(actions, self._act_low, self._act_high, out=actions)
+        actions = actions.reshape(-1, *self.action_space.shape)
+        return (actions[0] if single else actions), state
+
+    def _sampler_settings(self) -> dict[str, Any]:
+        return {"n_candidates": self.n_candidates}

@@ -1,0 +1,126 @@
+"""Stage 1 of habitization: ask the teacher for candidate actions and values on dataset states.
+
+Any object with ``propose(obs_batch (B, obs_dim), n) -> (actions (B, n, act_dim), values (B, n))``
+is a teacher. Labels are cached on disk as safetensors chunks under a key made of the teacher's
+fingerprint, the dataset checksum and the labeling settings, so an interrupted labeling resumes
+where it stopped and a finished one is reused.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+import torch
+from safetensors.numpy import load_file, save_file
+from tqdm.auto import tqdm
+
+
+@runtime_checkable
+class Teacher(Protocol):
+    def propose(self, obs_batch: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]: ...
+
+
+@dataclass(frozen=True)
+class Labels:
+    """Teacher labels for S states (observation units, action units)."""
+
+    state_index: np.ndarray  # (S,) rows of the dataset's state array
+    best_actions: np.ndarray  # (S, act_dim): a*, the teacher's best candidate
+    best_values: np.ndarray  # (S,)
+    actions: np.ndarray  # (S, k, act_dim): the first k candidates
+    values: np.ndarray  # (S, k)
+
+    def __len__(self) -> int:
+        return int(self.state_index.shape[0])
+
+
+def default_cache_dir() -> Path:
+    """``$HABI_ZOO_CACHE/labels`` or ``~/.cache/habi-zoo/labels``."""
+    root = os.environ.get("HABI_ZOO_CACHE")
+    return (Path(root) if root else Path.home() / ".cache" / "habi-zoo") / "labels"
+
+
+def teacher_fingerprint(teacher: Any) -> str | None:
+    """A content hash of the teacher: ``teacher.fingerprint()`` if it has one, else the sha256 of its
+    policy weights (habi-zoo algorithms); None when neither exists (labels are then not cached)."""
+    if hasattr(teacher, "fingerprint"):
+        return str(teacher.fingerprint())
+    policy = getattr(teacher, "policy", None)
+    if isinstance(policy, torch.nn.Module):
+        digest = hashlib.sha256(type(teacher).__name__.encode())
+        for name, tensor in sorted(policy.state_dict().items()):
+            digest.update(name.encode())
+            digest.update(tensor.detach().cpu().contiguous().numpy().tobytes())
+        digest.update(json.dumps(getattr(teacher, "_sampler_settings", dict)(), sort_keys=True).encode())
+        return digest.hexdigest()
+    return None
+
+
+def select_states(n_states: int, max_states: int | None, seed: int) -> np.ndarray:
+    """All state rows, or a sorted random subset of ``max_states`` of them (reproducible by seed)."""
+    if max_states is None or max_states >= n_states:
+        return np.arange(n_states, dtype=np.int64)
+    rng = np.random.default_rng(seed)
+    return np.sort(rng.choice(n_states, size=max_states, replace=False)).astype(np.int64)
+
+
+def label_states(
+    teacher: Teacher,
+    states: np.ndarray,
+    state_index: np.ndarray,
+    n_candidates: int,
+    n_stored: int,
+    batch_size: int,
+    cache_dir: Path | None,
+    cache_key: str | None,
+    progress: bool = True,
+) -> Labels:
+    """Label ``states[state_index]`` with the teacher, chunk by chunk, resuming from the cache."""
+    folder = cache_dir / cache_key if cache_dir is not None and cache_key is not None else None
+    if folder is not None:
+        folder.mkdir(parents=True, exist_ok=True)
+    chunks = [state_index[i : i + batch_size] for i in range(0, len(state_index), batch_size)]
+    parts: list[dict[str, np.ndarray]] = []
+    for number, rows in enumerate(tqdm(chunks, desc="labeling with the teacher", unit="batch", disable=not progress)):
+        path = folder / f"chunk_{number:06d}.safetensors" if folder is not None else None
+        if path is not None and path.is_file():
+            part = load_file(path)
+            if np.array_equal(part["state_index"], rows):
+                parts.append(part)
+                continue
+        actions, values = teacher.propose(states[rows], n_candidates)
+        actions, values = np.asarray(actions, np.float32), np.asarray(values, np.float32)
+        if actions.shape[:2] != (len(rows), n_candidates) or values.shape != (len(rows), n_candidates):
+            raise ValueError(
+                f"teacher.propose returned actions {actions.shape} and values {values.shape}; "
+                f"expected ({len(rows)}, {n_candidates}, act_dim) and ({len(rows)}, {n_candidates})"
+            )
+        best = values.argmax(axis=1)
+        take = np.arange(len(rows))
+        part = {
+            "state_index": rows,
+            "best_actions": actions[take, best],
+            "best_values": values[take, best],
+            "actions": np.ascontiguousarray(actions[:, :n_stored]),
+            "values": np.ascontiguousarray(values[:, :n_stored]),
+        }
+        if path is not None:
+            tmp = path.with_suffix(".tmp")
+            save_file(part, str(tmp))
+            os.replace(tmp, path)  # a chunk is either complete or absent
+        parts.append(part)
+    merged = {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
+    return Labels(**merged)
+
+
+def cache_key(teacher_id: str | None, dataset_checksum: str, settings: dict[str, Any]) -> str | None:
+    if teacher_id is None:
+        return None
+    payload = json.dumps({"teacher": teacher_id, "dataset": dataset_checksum, **settings}, sort_keys=True)
+    return hashlib.sha256(payload.encode()).hexdigest()[:32]

@@ -1,0 +1,51 @@
+# HI (Habitual Inference) hyperparameters per task: keys are the fields of habi_zoo.algos.hi.HIConfig
+# plus n_timesteps and teacher_algo (the teacher the paper habitizes: DV for maze2d and kitchen,
+# DQL for locomotion and antmaze). Values follow the Habi release: latent 256, Mish MLPs of 256,
+# sigma = softplus + 0.01, adaptive beta from 1e-6 towards KL = 1 nat, Adam 3e-4, batch 256,
+# 1M steps; 50 teacher candidates per state, of which 20 (maze2d, kitchen), 10 (locomotion) or
+# 1 (antmaze) are kept for the critic; 5 prior samples per decision.
+# CPU profile: 20k steps, and beta's learning rate raised to 0.02 - at 3e-4 log beta moves only
+# about 6 in 20k steps, so the KL would not reach its target within the budget; a DV teacher
+# decides at about 3 plans-sets/s here, so DV-taught tasks label a recorded subset of 2,000 states.
+
+default:
+  n_timesteps: 1000000
+  teacher_algo: dql
+  latent_dim: 256
+  hidden_size: 256
+  learning_rate: 3.0e-4
+  batch_size: 256
+  kl_target: 1.0
+  beta_init: 1.0e-6
+  beta_learning_rate: 3.0e-4
+  n_candidates: 5
+  label_candidates: 50
+  label_stored: 10
+  cpu:
+    n_timesteps: 20000
+    beta_learning_rate: 0.02
+
+maze2d-umaze: &dv_taught
+  teacher_algo: dv
+  label_stored: 20
+  cpu: {n_timesteps: 20000, beta_learning_rate: 0.02, max_states: 2000}
+maze2d-medium: *dv_taught
+maze2d-large: *dv_taught
+kitchen-complete: *dv_taught
+kitchen-partial: *dv_taught
+kitchen-mixed: *dv_taught
+
+hopper-medium: {}
+hopper-medium-replay: {}
+hopper-medium-expert: {}
+halfcheetah-medium: {}
+halfcheetah-medium-replay: {}
+halfcheetah-medium-expert: {}
+walker2d-medium: {}
+walker2d-medium-replay: {}
+walker2d-medium-expert: {}
+
+antmaze-medium-play: &antmaze {label_stored: 1}
+antmaze-medium-diverse: *antmaze
+antmaze-large-play: *antmaze
+antmaze-large-diverse: *antmaze

@@ -1,0 +1,200 @@
+import csv
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from stable_baselines3.common.evaluation import evaluate_policy
+from stable_baselines3.common.logger import configure
+
+from habi_zoo import DQL, DV, HI
+from habi_zoo.algos.hi.inference import HabitKernel, reference_decide
+from habi_zoo.algos.hi.onnx_kernel import OnnxHabit
+from habi_zoo.envs import make_env
+from tests.algos.dql.helpers import PEAK, bandit_dataset, dict_dataset
+from tests.algos.dv.test_dv import TINY_DV
+
+ARTIFACTS = Path(__file__).parents[2] / "artifacts"
+TINY_HI = {"latent_dim": 16, "hidden_size": 32, "batch_size": 64, "label_candidates": 8, "label_stored": 4}
+BANDIT_HI = {"latent_dim": 32, "hidden_size": 64, "batch_size": 128, "beta_learning_rate": 0.02}
+
+
+@pytest.fixture(scope="module")
+def bandit_teacher() -> DQL:
+    return DQL(
+        "MlpPolicy",
+        bandit_dataset(),
+        seed=0,
+        hidden_sizes=[64, 64],
+        critic_hidden_sizes=[64, 64],
+        batch_size=128,
+        ema_start=200,
+    ).learn(1500, log_interval=0)
+
+
+def _teacher_q(teacher: DQL, obs: np.ndarray, actions: np.ndarray) -> float:
+    with torch.inference_mode():
+        q = teacher.policy.critic_target.q_min(
+            torch.from_numpy(teacher.obs_normalizer.normalize(obs)), torch.from_numpy(teacher.scale_action(actions))
+        )
+    return float(q.mean())
+
+
+def test_habit_follows_the_teacher_and_kl_settles(bandit_teacher: DQL, tmp_path: Path) -> None:
+    data = bandit_dataset()
+    habit = HI("MlpPolicy", data, teacher=bandit_teacher, seed=0, label_cache=None, **BANDIT_HI)
+    habit.set_logger(configure(str(tmp_path), ["csv"]))
+    habit.learn(3000, log_interval=250)
+    obs = np.random.default_rng(1).normal(size=(200, 1)).astype(np.float32)
+    teacher_actions, _ = bandit_teacher.predict(obs, deterministic=True)
+    habit_actions, _ = habit.predict(obs, deterministic=True)
+    assert abs(float(habit_actions.mean()) - float(teacher_actions.mean())) < 0.1
+    assert abs(float(habit_actions.mean()) - float(data.actions.mean())) > 0.4  # far from behaviour cloning
+    assert abs(float(habit_actions.mean()) - PEAK) < 0.15
+    rows = list(csv.DictReader((tmp_path / "progress.csv").open()))
+    assert {"train/recon", "train/kl", "train/beta", "train/critic"} <= set(rows[0])
+    late_kl = np.mean([float(r["train/kl"]) for r in rows[-4:]])
+    assert 0.5 <= late_kl <= 2.0  # within a factor of 2 of kl_target = 1
+
+
+def test_critic_selection_raises_the_teachers_value(bandit_teacher: DQL) -> None:
+    # Best-of-2 labels leave a broad habit, so choosing among prior samples matters.
+    data = bandit_dataset()
+    habit = HI(
+        "MlpPolicy",
+        data,
+        teacher=bandit_teacher,
+        seed=0,
+        label_cache=None,
+        **{**BANDIT_HI, "label_candidates": 2, "label_stored": 2},
+    )
+    habit.learn(3000, log_interval=0)
+    obs = np.random.default_rng(2).normal(size=(400, 1)).astype(np.float32)
+    values = {}
+    for n in (1, 5):
+        habit.n_candidates = n
+        values[n] = _teacher_q(bandit_teacher, obs, habit.predict(obs)[0])
+    assert values[5] > values[1] + 0.01
+
+
+def test_numpy_kernel_equals_the_torch_model() -> None:
+    habit = HI("MlpPolicy", dict_dataset(), seed=0, **TINY_HI)
+    obs = np.random.default_rng(0).normal(size=(6, 5)).astype(np.float32)
+    noise = np.random.default_rng(1).standard_normal((6, 5, 16), dtype=np.float32)
+    kernel = HabitKernel(habit.policy)
+    with torch.inference_mode():
+        for use_critic in (True, False):
+            expected = reference_decide(
+                habit.policy, torch.from_numpy(obs), torch.from_numpy(noise), use_critic
+            ).numpy()
+            identity = (np.zeros(5), np.ones(5), -np.ones(2), np.ones(2))  # graph-internal scaling switched off
+            onnx = OnnxHabit(habit.policy, use_critic, obs_dim=5, latent_dim=16, scaling=identity)
+            np.testing.assert_allclose(onnx(obs, noise), expected, atol=1e-5)
+            first_only = reference_decide(
+                habit.policy, torch.from_numpy(obs), torch.from_numpy(noise[:, :1]), use_critic
+            )
+            np.testing.assert_allclose(onnx(obs, noise[:, :1]), first_only.numpy(), atol=1e-5)
+            torch_result = kernel.decide_torch(torch.from_numpy(obs), torch.from_numpy(noise), use_critic).numpy()
+            np.testing.assert_allclose(torch_result, expected, atol=1e-5)
+    # predict() picks ONNX Runtime for small batches and PyTorch for large ones: the same decisions
+    many = np.random.default_rng(2).normal(size=(40, 5)).astype(np.float32)
+    as_dict = {"observation": many[:, :3], "desired_goal": many[:, 3:]}
+    big, _ = habit.predict(as_dict, deterministic=True)
+    noise_all = habit._batch_noise(40, deterministic=True).numpy()
+    (many - habit.obs_normalizer.mean) / habit.obs_normalizer.std
+    onnx = habit.onnx_habit()  # with the model's own normalization and action bounds inside
+    small = np.concatenate([onnx(many[i : i + 4], noise_all[i : i + 4]) for i in range(0, 40, 4)])
+    np.testing.assert_allclose(big, small, atol=1e-5)
+
+
+class CountingTeacher:
+    """A teacher that is not a habi-zoo model: best action = -state, values prefer it."""
+
+    def __init__(self) -> None:
+        self.calls = 0
+
+    def fingerprint(self) -> str:
+        return "counting-teacher-v1"
+
+    def propose(self, obs_batch: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+        self.calls += 1
+        rng = np.random.default_rng(len(obs_batch))
+        actions = np.clip(rng.uniform(-1, 1, size=(len(obs_batch), n, 1)), -1, 1).astype(np.float32)
+        values = -np.abs(actions[..., 0] + np.clip(obs_batch[:, None, 0], -1, 1))
+        return actions, values
+
+
+def test_labels_are_cached_resumable_and_subsettable(tmp_path: Path) -> None:
+    data = bandit_dataset(1000)
+    teacher = CountingTeacher()
+    settings = {"label_candidates": 6, "label_stored": 3, "label_batch_size": 100, "max_states": 450}
+    habit = HI("MlpPolicy", data, teacher=teacher, label_cache=tmp_path, **{**TINY_HI, **settings})
+    labels = habit.label(progress=False)
+    assert len(labels) == 450 and teacher.calls == 5
+    assert np.all(np.diff(labels.state_index) > 0) and labels.actions.shape == (450, 3, 1)
+    assert np.all(labels.best_values >= labels.values.max(axis=1))  # a* is the best of all 6, 3 are stored
+    chunks = sorted(tmp_path.rglob("chunk_*.safetensors"))
+    assert len(chunks) == 5 and all(p.suffix == ".safetensors" for p in tmp_path.rglob("*") if p.is_file())
+    again = HI("MlpPolicy", data, teacher=teacher, label_cache=tmp_path, **{**TINY_HI, **settings}).label(
+        progress=False
+    )
+    assert teacher.calls == 5  # all from the cache
+    np.testing.assert_array_equal(again.best_actions, labels.best_actions)
+    chunks[2].unlink()  # an interrupted run: one chunk missing
+    HI("MlpPolicy", data, teacher=teacher, label_cache=tmp_path, **{**TINY_HI, **settings}).label(progress=False)
+    assert teacher.calls == 6
+    other = HI("MlpPolicy", data, teacher=teacher, label_cache=tmp_path, **{**TINY_HI, **settings, "label_seed": 1})
+    assert not np.array_equal(other.label(progress=False).state_index, labels.state_index)
+
+
+def test_habit_from_dv_and_dql_teachers_on_maze2d(umaze_small: str, tmp_path: Path) -> None:
+    dv = DV("MlpPolicy", "maze2d-umaze", seed=0, **{**TINY_DV, "horizon": 4, "stride": 5}).learn(20, log_interval=0)
+    dql = DQL(
+        "MlpPolicy", "maze2d-umaze", seed=0, hidden_sizes=[16, 16], critic_hidden_sizes=[16, 16], batch_size=32
+    ).learn(20, log_interval=0)
+    dv.save(tmp_path / "dv-maze2d-umaze")
+    for teacher in (tmp_path / "dv-maze2d-umaze.zip", dql):
+        habit = HI(
+            "MlpPolicy",
+            "maze2d-umaze",
+            teacher=teacher,
+            seed=0,
+            label_cache=tmp_path / "labels",
+            **{**TINY_HI, "max_states": 64, "label_batch_size": 32},
+        )
+        habit.learn(30, log_interval=0)
+        habit.save(tmp_path / "hi")
+        loaded = HI.load(tmp_path / "hi.zip")
+        assert loaded.teacher_name == ("dv-maze2d-umaze" if isinstance(teacher, Path) else None)
+        obs = {"observation": habit.dataset.observations[:20, :4], "desired_goal": habit.dataset.observations[:20, 4:]}
+        np.testing.assert_array_equal(
+            loaded.predict(obs, deterministic=True)[0], habit.predict(obs, deterministic=True)[0]
+        )
+    loaded.n_candidates = 1
+    env = make_env("maze2d-umaze", seed=0)
+    mean_reward, _ = evaluate_policy(loaded, env, n_eval_episodes=2)
+    env.close()
+    assert np.isfinite(mean_reward)
+
+
+def test_ablation_options_and_errors(tmp_path: Path) -> None:
+    teacher = CountingTeacher()
+    for options in ({"fixed_beta": 0.1}, {"use_critic": False}):
+        habit = HI("MlpPolicy", bandit_dataset(200), teacher=teacher, label_cache=None, **{**TINY_HI, **options})
+        habit.learn(10, log_interval=0)
+        assert habit.predict(np.zeros(1))[0].shape == (1,)
+    assert float(habit.policy.log_beta.exp()) > 0
+    with pytest.raises(FileNotFoundError, match="neither a file nor a known checkpoint"):
+        HI("MlpPolicy", bandit_dataset(50), teacher=str(tmp_path / "missing.zip"))
+    with pytest.raises(TypeError, match="must implement propose"):
+        HI("MlpPolicy", bandit_dataset(50), teacher=42)
+    with pytest.raises(RuntimeError, match="needs a teacher"):
+        HI("MlpPolicy", bandit_dataset(50), **TINY_HI).learn(1)
+
+
+def test_golden_hi_checkpoint_keeps_predicting_the_same_actions() -> None:
+    expected = json.loads((ARTIFACTS / "hi_golden.json").read_text())
+    model = HI.load(ARTIFACTS / "hi_golden.zip")
+    actions, _ = model.predict({k: np.asarray(v) for k, v in expected["observations"].items()}, deterministic=True)
+    np.testing.assert_allclose(actions, np.asarray(expected["actions"]), atol=1e-5)

@@ -1,0 +1,35 @@
+"""Writes the golden HI checkpoint and its expected actions (run once; the files are committed).
+
+python tests/artifacts/make_hi_golden.py
+"""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from habi_zoo import DQL, HI
+from tests.algos.dql.helpers import TINY, dict_dataset
+from tests.algos.hi.test_hi import TINY_HI
+
+HERE = Path(__file__).parent
+
+
+def main() -> None:
+    torch.set_num_threads(1)
+    data = dict_dataset()
+    teacher = DQL("MlpPolicy", data, seed=3, **TINY).learn(20, log_interval=0)
+    model = HI("MlpPolicy", data, teacher=teacher, teacher_name="dql-golden", seed=7, label_cache=None, **TINY_HI)
+    model.learn(40, log_interval=0)
+    model.save(HERE / "hi_golden.zip")
+    rng = np.random.default_rng(3)
+    observations = {"observation": rng.normal(size=(4, 3)).tolist(), "desired_goal": rng.normal(size=(4, 2)).tolist()}
+    actions, _ = model.predict({k: np.asarray(v) for k, v in observations.items()}, deterministic=True)
+    (HERE / "hi_golden.json").write_text(
+        json.dumps({"observations": observations, "actions": actions.tolist()}, indent=1)
+    )
+
+
+if __name__ == "__main__":
+    main()

@@ -5,8 +5,9 @@
 # 1M steps; 50 teacher candidates per state, of which 20 (maze2d, kitchen), 10 (locomotion) or
 # 1 (antmaze) are kept for the critic; 5 prior samples per decision.
 # CPU profile: 20k steps, and beta's learning rate raised to 0.02 - at 3e-4 log beta moves only
-# about 6 in 20k steps, so the KL would not reach its target within the budget; a DV teacher
-# decides at about 3 plans-sets/s here, so DV-taught tasks label a recorded subset of 2,000 states.
+# about 6 in 20k steps, so the KL would not reach its target within the budget. Labeling with the
+# CPU-profile DV teacher took 21 s for 100 maze2d states (50 plans each) here, so DV-taught tasks
+# label a recorded random subset of 2,000 states (about 7 minutes).
 
 default:
   n_timesteps: 1000000

@@ -158,6 +158,20 @@ class HI(OfflineAlgorithm):
 
     # ---- stage 2 ----------------------------------------------------------------------------
 
+    def learn(
+        self,
+        total_timesteps: int,
+        callback: Any = None,
+        log_interval: int = 1000,
+        tb_log_name: str | None = None,
+        reset_num_timesteps: bool = True,
+        progress_bar: bool = False,
+    ) -> HI:
+        """Label the dataset with the teacher if not done yet (stage 1), then train (stage 2)."""
+        if self.labels is None:
+            self.label(progress=progress_bar or self.verbose > 0)
+        return super().learn(total_timesteps, callback, log_interval, tb_log_name, reset_num_timesteps, progress_bar)
+
     def _training_data(self) -> dict[str, torch.Tensor]:
         if self._train is None:
             labels = self.labels if self.labels is not None else self.label(progress=self.verbose > 0)

@@ -1,4 +1,364 @@
-# Registry of pretrained habi-zoo checkpoints (schema: ../DESIGN section 5, loader: habi_zoo.registry).
-# No checkpoint has been trained yet: entries arrive with the trained-zoo issues.
+# habi-zoo checkpoint registry (DESIGN section 5); `habi-zoo list` shows it, `habi-zoo upload` updates it.
 format_version: 1
-checkpoints: {}
+checkpoints:
+  dql-maze2d-umaze:
+    algo: dql
+    task: maze2d-umaze
+    status: not_trained
+    dataset_id: habi-zoo/pointmaze/umaze-v2
+    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-umaze`
+  dql-maze2d-medium:
+    algo: dql
+    task: maze2d-medium
+    status: not_trained
+    dataset_id: habi-zoo/pointmaze/medium-v2
+    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-medium`
+  dql-maze2d-large:
+    algo: dql
+    task: maze2d-large
+    status: not_trained
+    dataset_id: habi-zoo/pointmaze/large-v2
+    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-large`
+  dql-hopper-medium:
+    algo: dql
+    task: hopper-medium
+    status: not_trained
+    dataset_id: habi-zoo/hopper/medium-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dql-hopper-medium-replay:
+    algo: dql
+    task: hopper-medium-replay
+    status: not_trained
+    dataset_id: habi-zoo/hopper/medium-replay-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dql-hopper-medium-expert:
+    algo: dql
+    task: hopper-medium-expert
+    status: not_trained
+    dataset_id: habi-zoo/hopper/medium-expert-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dql-halfcheetah-medium:
+    algo: dql
+    task: halfcheetah-medium
+    status: not_trained
+    dataset_id: habi-zoo/halfcheetah/medium-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dql-halfcheetah-medium-replay:
+    algo: dql
+    task: halfcheetah-medium-replay
+    status: not_trained
+    dataset_id: habi-zoo/halfcheetah/medium-replay-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dql-halfcheetah-medium-expert:
+    algo: dql
+    task: halfcheetah-medium-expert
+    status: not_trained
+    dataset_id: habi-zoo/halfcheetah/medium-expert-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dql-walker2d-medium:
+    algo: dql
+    task: walker2d-medium
+    status: not_trained
+    dataset_id: habi-zoo/walker2d/medium-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dql-walker2d-medium-replay:
+    algo: dql
+    task: walker2d-medium-replay
+    status: not_trained
+    dataset_id: habi-zoo/walker2d/medium-replay-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dql-walker2d-medium-expert:
+    algo: dql
+    task: walker2d-medium-expert
+    status: not_trained
+    dataset_id: habi-zoo/walker2d/medium-expert-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dql-kitchen-complete:
+    algo: dql
+    task: kitchen-complete
+    status: not_trained
+    dataset_id: D4RL/kitchen/complete-v2
+    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+  dql-kitchen-partial:
+    algo: dql
+    task: kitchen-partial
+    status: not_trained
+    dataset_id: D4RL/kitchen/partial-v2
+    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+  dql-kitchen-mixed:
+    algo: dql
+    task: kitchen-mixed
+    status: not_trained
+    dataset_id: D4RL/kitchen/mixed-v2
+    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+  dql-antmaze-medium-play:
+    algo: dql
+    task: antmaze-medium-play
+    status: not_trained
+    dataset_id: D4RL/antmaze/medium-play-v1
+    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+  dql-antmaze-medium-diverse:
+    algo: dql
+    task: antmaze-medium-diverse
+    status: not_trained
+    dataset_id: D4RL/antmaze/medium-diverse-v1
+    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+  dql-antmaze-large-play:
+    algo: dql
+    task: antmaze-large-play
+    status: not_trained
+    dataset_id: D4RL/antmaze/large-play-v1
+    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+  dql-antmaze-large-diverse:
+    algo: dql
+    task: antmaze-large-diverse
+    status: not_trained
+    dataset_id: D4RL/antmaze/large-diverse-v1
+    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+  dv-maze2d-umaze:
+    algo: dv
+    task: maze2d-umaze
+    status: not_trained
+    dataset_id: habi-zoo/pointmaze/umaze-v2
+    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-umaze`
+  dv-maze2d-medium:
+    algo: dv
+    task: maze2d-medium
+    status: not_trained
+    dataset_id: habi-zoo/pointmaze/medium-v2
+    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-medium`
+  dv-maze2d-large:
+    algo: dv
+    task: maze2d-large
+    status: not_trained
+    dataset_id: habi-zoo/pointmaze/large-v2
+    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-large`
+  dv-hopper-medium:
+    algo: dv
+    task: hopper-medium
+    status: not_trained
+    dataset_id: habi-zoo/hopper/medium-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dv-hopper-medium-replay:
+    algo: dv
+    task: hopper-medium-replay
+    status: not_trained
+    dataset_id: habi-zoo/hopper/medium-replay-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dv-hopper-medium-expert:
+    algo: dv
+    task: hopper-medium-expert
+    status: not_trained
+    dataset_id: habi-zoo/hopper/medium-expert-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dv-halfcheetah-medium:
+    algo: dv
+    task: halfcheetah-medium
+    status: not_trained
+    dataset_id: habi-zoo/halfcheetah/medium-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dv-halfcheetah-medium-replay:
+    algo: dv
+    task: halfcheetah-medium-replay
+    status: not_trained
+    dataset_id: habi-zoo/halfcheetah/medium-replay-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dv-halfcheetah-medium-expert:
+    algo: dv
+    task: halfcheetah-medium-expert
+    status: not_trained
+    dataset_id: habi-zoo/halfcheetah/medium-expert-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dv-walker2d-medium:
+    algo: dv
+    task: walker2d-medium
+    status: not_trained
+    dataset_id: habi-zoo/walker2d/medium-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dv-walker2d-medium-replay:
+    algo: dv
+    task: walker2d-medium-replay
+    status: not_trained
+    dataset_id: habi-zoo/walker2d/medium-replay-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dv-walker2d-medium-expert:
+    algo: dv
+    task: walker2d-medium-expert
+    status: not_trained
+    dataset_id: habi-zoo/walker2d/medium-expert-v0
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  dv-kitchen-complete:
+    algo: dv
+    task: kitchen-complete
+    status: not_trained
+    dataset_id: D4RL/kitchen/complete-v2
+    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+  dv-kitchen-partial:
+    algo: dv
+    task: kitchen-partial
+    status: not_trained
+    dataset_id: D4RL/kitchen/partial-v2
+    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+  dv-kitchen-mixed:
+    algo: dv
+    task: kitchen-mixed
+    status: not_trained
+    dataset_id: D4RL/kitchen/mixed-v2
+    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+  dv-antmaze-medium-play:
+    algo: dv
+    task: antmaze-medium-play
+    status: not_trained
+    dataset_id: D4RL/antmaze/medium-play-v1
+    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+  dv-antmaze-medium-diverse:
+    algo: dv
+    task: antmaze-medium-diverse
+    status: not_trained
+    dataset_id: D4RL/antmaze/medium-diverse-v1
+    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+  dv-antmaze-large-play:
+    algo: dv
+    task: antmaze-large-play
+    status: not_trained
+    dataset_id: D4RL/antmaze/large-play-v1
+    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+  dv-antmaze-large-diverse:
+    algo: dv
+    task: antmaze-large-diverse
+    status: not_trained
+    dataset_id: D4RL/antmaze/large-diverse-v1
+    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+  hi-maze2d-umaze:
+    algo: hi
+    task: maze2d-umaze
+    status: not_trained
+    dataset_id: habi-zoo/pointmaze/umaze-v2
+    teacher: dv-maze2d-umaze
+    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-umaze`
+  hi-maze2d-medium:
+    algo: hi
+    task: maze2d-medium
+    status: not_trained
+    dataset_id: habi-zoo/pointmaze/medium-v2
+    teacher: dv-maze2d-medium
+    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-medium`
+  hi-maze2d-large:
+    algo: hi
+    task: maze2d-large
+    status: not_trained
+    dataset_id: habi-zoo/pointmaze/large-v2
+    teacher: dv-maze2d-large
+    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-large`
+  hi-hopper-medium:
+    algo: hi
+    task: hopper-medium
+    status: not_trained
+    dataset_id: habi-zoo/hopper/medium-v0
+    teacher: dql-hopper-medium
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  hi-hopper-medium-replay:
+    algo: hi
+    task: hopper-medium-replay
+    status: not_trained
+    dataset_id: habi-zoo/hopper/medium-replay-v0
+    teacher: dql-hopper-medium-replay
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  hi-hopper-medium-expert:
+    algo: hi
+    task: hopper-medium-expert
+    status: not_trained
+    dataset_id: habi-zoo/hopper/medium-expert-v0
+    teacher: dql-hopper-medium-expert
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  hi-halfcheetah-medium:
+    algo: hi
+    task: halfcheetah-medium
+    status: not_trained
+    dataset_id: habi-zoo/halfcheetah/medium-v0
+    teacher: dql-halfcheetah-medium
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  hi-halfcheetah-medium-replay:
+    algo: hi
+    task: halfcheetah-medium-replay
+    status: not_trained
+    dataset_id: habi-zoo/halfcheetah/medium-replay-v0
+    teacher: dql-halfcheetah-medium-replay
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  hi-halfcheetah-medium-expert:
+    algo: hi
+    task: halfcheetah-medium-expert
+    status: not_trained
+    dataset_id: habi-zoo/halfcheetah/medium-expert-v0
+    teacher: dql-halfcheetah-medium-expert
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  hi-walker2d-medium:
+    algo: hi
+    task: walker2d-medium
+    status: not_trained
+    dataset_id: habi-zoo/walker2d/medium-v0
+    teacher: dql-walker2d-medium
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  hi-walker2d-medium-replay:
+    algo: hi
+    task: walker2d-medium-replay
+    status: not_trained
+    dataset_id: habi-zoo/walker2d/medium-replay-v0
+    teacher: dql-walker2d-medium-replay
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  hi-walker2d-medium-expert:
+    algo: hi
+    task: walker2d-medium-expert
+    status: not_trained
+    dataset_id: habi-zoo/walker2d/medium-expert-v0
+    teacher: dql-walker2d-medium-expert
+    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+  hi-kitchen-complete:
+    algo: hi
+    task: kitchen-complete
+    status: not_trained
+    dataset_id: D4RL/kitchen/complete-v2
+    teacher: dv-kitchen-complete
+    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+  hi-kitchen-partial:
+    algo: hi
+    task: kitchen-partial
+    status: not_trained
+    dataset_id: D4RL/kitchen/partial-v2
+    teacher: dv-kitchen-partial
+    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+  hi-kitchen-mixed:
+    algo: hi
+    task: kitchen-mixed
+    status: not_trained
+    dataset_id: D4RL/kitchen/mixed-v2
+    teacher: dv-kitchen-mixed
+    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+  hi-antmaze-medium-play:
+    algo: hi
+    task: antmaze-medium-play
+    status: not_trained
+    dataset_id: D4RL/antmaze/medium-play-v1
+    teacher: dql-antmaze-medium-play
+    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+  hi-antmaze-medium-diverse:
+    algo: hi
+    task: antmaze-medium-diverse
+    status: not_trained
+    dataset_id: D4RL/antmaze/medium-diverse-v1
+    teacher: dql-antmaze-medium-diverse
+    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+  hi-antmaze-large-play:
+    algo: hi
+    task: antmaze-large-play
+    status: not_trained
+    dataset_id: D4RL/antmaze/large-play-v1
+    teacher: dql-antmaze-large-play
+    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+  hi-antmaze-large-diverse:
+    algo: hi
+    task: antmaze-large-diverse
+    status: not_trained
+    dataset_id: D4RL/antmaze/large-diverse-v1
+    teacher: dql-antmaze-large-diverse
+    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline

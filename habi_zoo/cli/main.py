@@ -9,15 +9,18 @@ from habi_zoo import __version__
 
 
 def _commands() -> dict[str, Callable[[Sequence[str] | None], int]]:
-    from habi_zoo.cli import datasets
+    from habi_zoo.cli import datasets, zoo
 
-    return {"datasets": datasets.main}
+    return {"datasets": datasets.main, "list": zoo.list_main, "download": zoo.download_main, "upload": zoo.upload_main}
 
 
 USAGE = """usage: habi-zoo <command> [options]
 
 commands:
   datasets   list, inspect and regenerate the task datasets (habi-zoo datasets --help)
+  list       every checkpoint of the registry and where its file is
+  download   fetch and verify a registered checkpoint (habi-zoo download NAME)
+  upload     publish a checkpoint with a model card (habi-zoo upload NAME --repo-id ORG/NAME)
 
 habi-zoo {version}"""
 

@@ -12,7 +12,6 @@ import os
 import sys
 import time
 from abc import abstractmethod
-from pathlib import Path
 from typing import Any, ClassVar, Self
 
 import numpy as np
@@ -365,10 +364,14 @@ class OfflineAlgorithm(BaseAlgorithm):
         device: torch.device | str = "auto",
         **sampler_overrides: Any,
     ) -> Self:
-        """Load a checkpoint written by :meth:`save`; ``sampler_overrides`` change inference settings."""
-        path = Path(path)
-        if not path.exists() and path.suffix != ".zip" and path.with_suffix(".zip").exists():
-            path = path.with_suffix(".zip")
+        """Load a checkpoint: a path, a registry name (``"hi-maze2d-umaze"``) or a hub repo id.
+
+        Registry names resolve to a verified file (bundled, cached or downloaded at the pinned
+        revision; :func:`habi_zoo.registry.resolve`). ``sampler_overrides`` change inference settings.
+        """
+        from habi_zoo.registry import resolve
+
+        path = resolve(path, algo=cls.algorithm_name.lower())
         config, tensors = read_checkpoint(path, device="cpu", expected_algorithm=cls.algorithm_name)
         try:
             model = cls(

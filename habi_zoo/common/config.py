@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import dataclasses
-import difflib
 from typing import Any, ClassVar, Self
+
+from habi_zoo.common.naming import did_you_mean
 
 
 @dataclasses.dataclass
@@ -23,8 +24,7 @@ class AlgoConfig:
         names = cls.field_names()
         for key in kwargs:
             if key not in names:
-                close = difflib.get_close_matches(key, names, n=3)
-                hint = f" Did you mean: {', '.join(close)}?" if close else ""
+                hint = did_you_mean(key, names)
                 raise ValueError(f"unknown {cls.algorithm} hyperparameter {key!r}.{hint} Valid: {', '.join(names)}")
         config = cls(**kwargs)
         config.validate()

@@ -8,13 +8,13 @@ loader, nothing is evaluated); an unknown key anywhere is an error.
 
 from __future__ import annotations
 
-import difflib
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from habi_zoo.common.config import AlgoConfig
+from habi_zoo.common.naming import did_you_mean
 from habi_zoo.data.tasks import TASKS, get_task
 from habi_zoo.resources import hyperparams_dir
 
@@ -25,9 +25,7 @@ PROFILES = ("paper", "cpu")
 def _check_keys(entry: dict[str, Any], allowed: list[str], where: str) -> None:
     for key in entry:
         if key not in allowed:
-            close = difflib.get_close_matches(key, allowed, n=3)
-            hint = f" Did you mean: {', '.join(close)}?" if close else ""
-            raise ValueError(f"{where}: unknown hyperparameter {key!r}.{hint}")
+            raise ValueError(f"{where}: unknown hyperparameter {key!r}.{did_you_mean(key, allowed)}")
 
 
 def read_hyperparams_file(path: Path, config_class: type[AlgoConfig]) -> dict[str, dict[str, Any]]:

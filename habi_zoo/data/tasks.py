@@ -8,10 +8,11 @@ observation keys a policy sees, and where the reference scores for normalization
 
 from __future__ import annotations
 
-import difflib
 from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any
+
+from habi_zoo.common.naming import did_you_mean
 
 # Single-goal maps of Minari's pointmaze eval envs ("g" marks the one goal cell).
 _G = "g"
@@ -254,8 +255,7 @@ def get_task(name: str) -> Task:
     try:
         return TASKS[name]
     except KeyError:
-        close = difflib.get_close_matches(name, list(TASKS), n=3, cutoff=0.4)
-        hint = f" Did you mean: {', '.join(close)}?" if close else ""
+        hint = did_you_mean(name, TASKS, cutoff=0.4)
         raise UnknownTaskError(f"Unknown task {name!r}.{hint} Known tasks: {', '.join(TASKS)}.") from None
 
 

@@ -45,12 +45,9 @@ def load_teacher(teacher: Any, device: torch.device | str = "auto") -> Any:
     if isinstance(teacher, Teacher):
         return teacher
     if isinstance(teacher, str | os.PathLike):
-        path = Path(teacher)
-        if not path.exists():
-            raise FileNotFoundError(
-                f"teacher {str(teacher)!r} is neither a file nor a known checkpoint; pass a DQL/DV checkpoint path "
-                "or a teacher object with propose(obs_batch, n)"
-            )
+        from habi_zoo.registry import resolve
+
+        path = resolve(teacher)  # a path or a registry name; raises with what to do
         from habi_zoo.algos.dql import DQL
         from habi_zoo.algos.dv import DV
         from habi_zoo.common.checkpoint import read_checkpoint
@@ -94,7 +91,7 @@ class HI(OfflineAlgorithm):
         self.label_cache = default_cache_dir() if label_cache is True else (Path(label_cache) if label_cache else None)
         super().__init__(policy, dataset, **kwargs)
         if teacher_name is None and isinstance(teacher, str | os.PathLike):
-            teacher_name = Path(teacher).stem  # registry names are checkpoint file stems
+            teacher_name = Path(teacher).stem  # a registry name, or a checkpoint file named after one
         self.teacher_name = teacher_name
         if (
             self.teacher is not None

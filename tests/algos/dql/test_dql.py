@@ -12,9 +12,9 @@ from stable_baselines3.common.logger import configure
 
 from habi_zoo import DQL
 from habi_zoo.algos.dql.inference import fast_mish
-from habi_zoo.common.checkpoint import CheckpointError
 from habi_zoo.diffusion.sampler import ddpm_sample
 from habi_zoo.envs import make_env
+from habi_zoo.registry import RegistryError
 from tests.algos.dql.helpers import PEAK, TINY, bandit_dataset, dict_dataset
 
 ARTIFACTS = Path(__file__).parents[2] / "artifacts"
@@ -157,7 +157,7 @@ def test_construction_errors(tmp_path: Path) -> None:
     loaded = DQL.load(tmp_path / "m.zip")
     with pytest.raises(RuntimeError, match="set_dataset"):
         loaded.learn(1)
-    with pytest.raises(CheckpointError, match="does not exist"):
+    with pytest.raises(RegistryError, match="not a file, a registry name or a hub repo id"):
         DQL.load(tmp_path / "nothing.zip")
 
 

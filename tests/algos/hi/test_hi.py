@@ -12,6 +12,7 @@ from habi_zoo import DQL, DV, HI
 from habi_zoo.algos.hi.inference import HabitKernel, reference_decide
 from habi_zoo.algos.hi.onnx_kernel import OnnxHabit
 from habi_zoo.envs import make_env
+from habi_zoo.registry import RegistryError
 from tests.algos.dql.helpers import PEAK, bandit_dataset, dict_dataset
 from tests.algos.dv.test_dv import TINY_DV
 
@@ -185,7 +186,7 @@ def test_ablation_options_and_errors(tmp_path: Path) -> None:
         habit.learn(10, log_interval=0)
         assert habit.predict(np.zeros(1))[0].shape == (1,)
     assert float(habit.policy.log_beta.exp()) > 0
-    with pytest.raises(FileNotFoundError, match="neither a file nor a known checkpoint"):
+    with pytest.raises(RegistryError, match="not a file, a registry name or a hub repo id"):
         HI("MlpPolicy", bandit_dataset(50), teacher=str(tmp_path / "missing.zip"))
     with pytest.raises(TypeError, match="must implement propose"):
         HI("MlpPolicy", bandit_dataset(50), teacher=42)

@@ -1,0 +1,167 @@
+"""Registry and Hub: the real huggingface_hub client against the loopback stand-in in tests/fake_hub.py."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from habi_zoo import DQL, HI
+from habi_zoo.data.tasks import TASKS
+from habi_zoo.registry import RegistryError, load_registry, resolve, sha256_file
+from habi_zoo.resources import checkpoints_file
+from tests.algos.dql.helpers import TINY, dict_dataset
+from tests.fake_hub import FakeHub
+
+NAME, REPO = "dql-maze2d-umaze", "habi-test/dql-maze2d-umaze"
+
+
+@pytest.fixture()
+def hub(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[FakeHub]:
+    server = FakeHub().start()
+    registry = tmp_path / "checkpoints.yaml"
+    shutil.copy(checkpoints_file(), registry)
+    monkeypatch.setenv("HABI_ZOO_REGISTRY", str(registry))
+    monkeypatch.setenv("HF_ENDPOINT", server.endpoint)
+    monkeypatch.setenv("HF_HUB_CACHE", str(tmp_path / "hf-cache"))
+    monkeypatch.setenv("HF_TOKEN", "hf_loopback_test_token")
+    monkeypatch.delenv("HF_HUB_OFFLINE", raising=False)
+    yield server
+    server.stop()
+
+
+@pytest.fixture()
+def uploaded(hub: FakeHub, tmp_path: Path) -> tuple[DQL, Path]:
+    model = DQL("MlpPolicy", dict_dataset(), seed=0, **TINY).learn(5, log_interval=0)
+    model.save(tmp_path / "model.zip")
+    result = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "habi_zoo.cli.main",
+            "upload",
+            NAME,
+            "--repo-id",
+            REPO,
+            "--file",
+            str(tmp_path / "model.zip"),
+        ],
+        env=dict(os.environ),
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert result.returncode == 0, result.stderr
+    return model, tmp_path / "model.zip"
+
+
+def _obs() -> dict[str, np.ndarray]:
+    return {"observation": np.zeros((3, 3)), "desired_goal": np.ones((3, 2))}
+
+
+def test_shipped_registry_has_every_algo_and_task() -> None:
+    entries = load_registry(checkpoints_file())
+    assert sorted(entries) == sorted(f"{a}-{t}" for a in ("dql", "dv", "hi") for t in TASKS)
+    assert entries["hi-maze2d-umaze"].teacher == "dv-maze2d-umaze"
+    assert entries["hi-hopper-medium"].teacher == "dql-hopper-medium"
+
+
+def test_upload_then_load_by_name_from_an_empty_cache(uploaded: tuple[DQL, Path], hub: FakeHub) -> None:
+    model, file = uploaded
+    entry = load_registry()[NAME]
+    assert entry.status == "hub" and entry.repo_id == REPO and len(entry.revision or "") == 40
+    assert entry.sha256 == sha256_file(file) and entry.file == f"{NAME}.zip"
+    _, files = hub.repos[REPO].commits[-1]
+    card = files["README.md"].decode()
+    assert "library_name: habi-zoo" in card and "offline-rl" in card and "habi-zoo/pointmaze/umaze-v2" in card
+    assert not Path(os.environ["HF_HUB_CACHE"]).exists()  # nothing cached yet
+    loaded = DQL.load(NAME)
+    np.testing.assert_array_equal(
+        loaded.predict(_obs(), deterministic=True)[0], model.predict(_obs(), deterministic=True)[0]
+    )
+    # a newer commit on the hub does not change what the pinned name loads
+    hub.repos[REPO].commits.append(("f" * 40, {f"{NAME}.zip": b"not a checkpoint"}))
+    assert resolve(NAME) == resolve(NAME) and sha256_file(resolve(NAME)) == entry.sha256
+
+
+def test_tampered_file_is_refused_and_not_kept(uploaded: tuple[DQL, Path], hub: FakeHub) -> None:
+    hub.tamper(REPO, f"{NAME}.zip")
+    with pytest.raises(RegistryError, match="sha256 mismatch"):
+        DQL.load(NAME)
+    cache = Path(os.environ["HF_HUB_CACHE"])
+    leftovers = [p for p in cache.rglob("*") if p.is_file() and p.suffix == "" and p.stat().st_size > 1000]
+    assert leftovers == []  # no corrupt blob or snapshot stays
+
+
+def test_cut_download_leaves_nothing_corrupt_and_retry_succeeds(uploaded: tuple[DQL, Path], hub: FakeHub) -> None:
+    hub.cut_next_download = True
+    try:
+        path = resolve(NAME)
+    except RegistryError:
+        cache = Path(os.environ["HF_HUB_CACHE"])
+        complete = [p for p in cache.rglob(f"{NAME}.zip")]
+        assert complete == []  # only an .incomplete part may remain
+        path = resolve(NAME)
+    assert sha256_file(path) == load_registry()[NAME].sha256
+    assert hub.downloads >= 2
+
+
+def test_offline_with_warm_and_cold_cache(
+    uploaded: tuple[DQL, Path], monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    resolve(NAME)  # warm the cache online
+    monkeypatch.setenv("HF_HUB_OFFLINE", "1")
+    monkeypatch.setenv("HF_ENDPOINT", "http://127.0.0.1:9")  # anything that would reach out fails
+    assert DQL.load(NAME).predict(_obs())[0].shape == (3, 2)
+    monkeypatch.setenv("HF_HUB_CACHE", str(tmp_path / "cold"))
+    with pytest.raises(RegistryError, match=r"not in the local Hugging Face cache .* HF_HUB_OFFLINE"):
+        DQL.load(NAME)
+
+
+def test_untrained_entry_explains_why_and_how() -> None:
+    with pytest.raises(RegistryError) as info:
+        HI.load("hi-kitchen-partial")
+    message = str(info.value)
+    assert "D4RL kitchen demonstrations cannot be obtained offline" in message
+    assert "HI.zoo_hyperparams('kitchen-partial')" in message and ".save('hi-kitchen-partial')" in message
+
+
+def test_wrong_algorithm_and_unknown_names(hub: FakeHub) -> None:
+    with pytest.raises(RegistryError, match=r"is a DQL checkpoint; load it with DQL.load"):
+        HI.load("dql-maze2d-umaze")
+    with pytest.raises(RegistryError, match="Did you mean: hi-maze2d-umaze"):
+        HI.load("hi-maze2d-umze")
+
+
+def test_registry_validation(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    registry = tmp_path / "checkpoints.yaml"
+    monkeypatch.setenv("HABI_ZOO_REGISTRY", str(registry))
+    base = {"algo": "dql", "task": "maze2d-umaze", "status": "not_trained", "reason": "x"}
+    for entry, message in [
+        ({**base, "sha265": "ab"}, r"unknown key 'sha265'. Did you mean: sha256"),
+        ({**base, "status": "done"}, "status 'done'"),
+        ({**base, "task": "maze3d"}, "task 'maze3d'"),
+        ({**base, "status": "hub"}, "is hub but has no file and sha256"),
+    ]:
+        registry.write_text(yaml.safe_dump({"format_version": 1, "checkpoints": {"dql-maze2d-umaze": entry}}))
+        with pytest.raises(RegistryError, match=message):
+            load_registry()
+
+
+def test_list_command_shows_availability(hub: FakeHub) -> None:
+    result = subprocess.run(
+        [sys.executable, "-m", "habi_zoo.cli.main", "list", "--algo", "hi"],
+        env=dict(os.environ),
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert result.returncode == 0
+    assert "hi-kitchen-partial" in result.stdout and "cannot be obtained offline" in result.stdout

@@ -9,15 +9,28 @@ from habi_zoo import __version__
 
 
 def _commands() -> dict[str, Callable[[Sequence[str] | None], int]]:
-    from habi_zoo.cli import datasets, zoo
+    from habi_zoo.cli import bench, datasets, enjoy, evaluate, train, zoo
 
-    return {"datasets": datasets.main, "list": zoo.list_main, "download": zoo.download_main, "upload": zoo.upload_main}
+    return {
+        "datasets": datasets.main,
+        "train": train.main,
+        "eval": evaluate.main,
+        "enjoy": enjoy.main,
+        "bench": bench.main,
+        "list": zoo.list_main,
+        "download": zoo.download_main,
+        "upload": zoo.upload_main,
+    }
 
 
 USAGE = """usage: habi-zoo <command> [options]
 
 commands:
   datasets   list, inspect and regenerate the task datasets (habi-zoo datasets --help)
+  train      train DQL, DV or HI on a task (habi-zoo train --algo hi --env maze2d-umaze)
+  eval       evaluate checkpoints side by side on fixed seeds
+  enjoy      watch a model, or record it to mp4/gif headless
+  bench      decision speed side by side, a table and a score/frequency plot
   list       every checkpoint of the registry and where its file is
   download   fetch and verify a registered checkpoint (habi-zoo download NAME)
   upload     publish a checkpoint with a model card (habi-zoo upload NAME --repo-id ORG/NAME)

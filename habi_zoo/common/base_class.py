@@ -12,6 +12,7 @@ import os
 import sys
 import time
 from abc import abstractmethod
+from pathlib import Path
 from typing import Any, ClassVar, Self
 
 import numpy as np
@@ -355,6 +356,28 @@ class OfflineAlgorithm(BaseAlgorithm):
     def save(self, path: str | os.PathLike[str], exclude: Any = None, include: Any = None) -> None:  # type: ignore[override]
         """Write the checkpoint zip (``.zip`` is added to a name without suffix)."""
         write_checkpoint(path, self._checkpoint_config(), self.policy.state_dict())
+
+    def optimizers(self) -> dict[str, torch.optim.Optimizer]:
+        """The model's optimizers by attribute name (saved for ``--resume``)."""
+        return {name: value for name, value in vars(self).items() if isinstance(value, torch.optim.Optimizer)}
+
+    def save_training_state(self, path: str | os.PathLike[str]) -> None:
+        """Optimizer and RNG states and the step count, next to a checkpoint, for exact resumption."""
+        from habi_zoo.common.training_state import save_training_state
+
+        save_training_state(
+            Path(path),
+            self.optimizers(),
+            self._generator,
+            {"num_timesteps": self.num_timesteps, "n_updates": self._n_updates},
+        )
+
+    def load_training_state(self, path: str | os.PathLike[str]) -> None:
+        """Restore :meth:`save_training_state`; the next ``learn(..., reset_num_timesteps=False)`` continues."""
+        from habi_zoo.common.training_state import load_training_state
+
+        extra = load_training_state(Path(path), self.optimizers(), self._generator)
+        self.num_timesteps, self._n_updates = int(extra["num_timesteps"]), int(extra["n_updates"])
 
     @classmethod
     def load(  # type: ignore[override]

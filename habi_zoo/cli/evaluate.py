@@ -1,0 +1,120 @@
+"""``habi-zoo eval NAME...``: fixed-seed episodes, normalized score +- SE, side by side."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from habi_zoo.cli.train import run_dirs
+from habi_zoo.common.checkpoint import CheckpointError
+from habi_zoo.data.tasks import UnknownTaskError, get_task
+from habi_zoo.registry import RegistryError
+
+
+def newest_run_model(log_folder: Path, algo: str, task: str) -> Path:
+    for run in reversed(run_dirs(log_folder, algo, task)):
+        final = run / f"{algo}-{task}.zip"
+        if final.is_file():
+            return final
+    raise FileNotFoundError(f"no finished {algo} run on {task} under {log_folder}")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="habi-zoo eval", description="Evaluate checkpoints side by side.")
+    parser.add_argument("names", nargs="*", help="checkpoint paths, registry names or hub repo ids")
+    parser.add_argument("--algo", choices=["dql", "dv", "hi"], help="with --env: the newest local run")
+    parser.add_argument("--env", metavar="TASK")
+    parser.add_argument("-f", "--log-folder", type=Path, default=Path("logs"))
+    parser.add_argument("--episodes", type=int, default=10)
+    parser.add_argument("--n-envs", type=int, default=1)
+    parser.add_argument("--seed", type=int, default=0, help="episode i starts with seed + i")
+    parser.add_argument("--stochastic", action="store_true", help="sample actions instead of deterministic=True")
+    parser.add_argument("--n-candidates", type=int, help="override the models' candidates per decision")
+    parser.add_argument("--json", type=Path, help="write the results as JSON")
+    parser.add_argument("--no-progress", action="store_true")
+    return parser
+
+
+def evaluate_models(
+    names: Sequence[str],
+    episodes: int,
+    n_envs: int,
+    seed: int,
+    deterministic: bool,
+    n_candidates: int | None = None,
+    progress: bool = True,
+) -> list[dict[str, Any]]:
+    from habi_zoo.algos import load_model
+    from habi_zoo.evaluation import evaluate, normalized_score
+
+    rows = []
+    for name in names:
+        overrides = {"n_candidates": n_candidates} if n_candidates else {}
+        model = load_model(name, **overrides)
+        task = model.task_name
+        if task is None:
+            raise ValueError(f"{name}: the checkpoint records no task; it cannot be evaluated by name")
+        result = evaluate(model, task, episodes, n_envs, seed, deterministic, name=str(name), progress=progress)
+        try:
+            scores = normalized_score(model.dataset_id, result.returns)
+        except Exception:  # the dataset (and so its reference scores) is not on this machine
+            scores = None
+        rows.append(
+            result.summary(scores)
+            | {"algo": model.algorithm_name, "n_candidates": getattr(model, "n_candidates", None)}
+        )
+    return rows
+
+
+def format_table(rows: list[dict[str, Any]]) -> str:
+    lines = [
+        "| model | algo | task | dataset | episodes | normalized score | raw return | success | decisions/s |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        score = f"{r['normalized_score']:.1f} +- {r['normalized_score_se']:.1f}" if "normalized_score" in r else "n/a"
+        success = f"{100 * r['success_rate']:.0f}%" if r["success_rate"] is not None else "-"
+        lines.append(
+            f"| {r['name']} | {r['algo']} | {r['task']} | {r['dataset_id']} | {r['episodes']} | {score} "
+            f"| {r['mean_return']:.1f} +- {r['return_se']:.1f} | {success} | {r['decisions_per_second']:,.1f} |"
+        )
+    return "\n".join(lines)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    names = list(args.names)
+    if args.algo or args.env:
+        if not (args.algo and args.env):
+            parser.error("--algo and --env go together")
+        try:
+            names.append(str(newest_run_model(args.log_folder, args.algo, get_task(args.env).name)))
+        except (UnknownTaskError, FileNotFoundError) as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
+    if not names:
+        parser.error("give checkpoint names or --algo and --env")
+    if args.episodes < 1 or args.n_envs < 1:
+        parser.error("--episodes and --n-envs must be >= 1")
+    try:
+        rows = evaluate_models(
+            names,
+            args.episodes,
+            args.n_envs,
+            args.seed,
+            not args.stochastic,
+            args.n_candidates,
+            progress=not args.no_progress,
+        )
+    except (RegistryError, CheckpointError, UnknownTaskError, ValueError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    print(format_table(rows))
+    if args.json:
+        args.json.write_text(json.dumps(rows, indent=2))
+    return 0

@@ -1,0 +1,168 @@
+"""train -> eval -> enjoy -> bench, resumption and bad arguments, run as a user runs them."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import imageio.v3 as iio
+import numpy as np
+import pytest
+
+from habi_zoo import DQL
+
+TINY_HP = ["--hp", "hidden_sizes=[16,16]", "critic_hidden_sizes=[16,16]", "batch_size=32"]
+
+
+def run(cwd: Path, *args: str, timeout: float = 300) -> subprocess.CompletedProcess[str]:
+    env = {**os.environ, "HABI_ZOO_CACHE": str(cwd / "cache")}
+    return subprocess.run(
+        [sys.executable, "-m", "habi_zoo.cli.main", *args],
+        cwd=cwd,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
+
+
+def test_train_eval_enjoy_bench_chain(umaze_small: str, tmp_path: Path) -> None:
+    trained = run(
+        tmp_path,
+        "train",
+        "--algo",
+        "dql",
+        "--env",
+        "maze2d-umaze",
+        "-n",
+        "30",
+        "--save-freq",
+        "10",
+        "--no-progress",
+        *TINY_HP,
+    )
+    assert trained.returncode == 0, trained.stderr
+    run_dir = tmp_path / "logs" / "dql" / "maze2d-umaze_1"
+    assert (run_dir / "command.txt").read_text().startswith("habi-zoo train --algo dql")
+    assert "hidden_sizes" in (run_dir / "config.yaml").read_text()
+    assert (run_dir / "progress.csv").is_file() and list(run_dir.glob("events.out.tfevents.*"))
+    assert sorted(p.name for p in (run_dir / "checkpoints").glob("*.zip")) == [
+        "step_10.zip",
+        "step_20.zip",
+        "step_30.zip",
+    ]
+    model_file = run_dir / "dql-maze2d-umaze.zip"
+    assert DQL.load(model_file).num_timesteps == 30
+
+    evaluated = run(
+        tmp_path,
+        "eval",
+        "--algo",
+        "dql",
+        "--env",
+        "maze2d-umaze",
+        "--episodes",
+        "3",
+        "--n-envs",
+        "2",
+        "--json",
+        "eval.json",
+        "--no-progress",
+    )
+    assert evaluated.returncode == 0, evaluated.stderr
+    assert "normalized score" in evaluated.stdout and "habi-zoo/pointmaze/umaze-v2" in evaluated.stdout
+    rows = json.loads((tmp_path / "eval.json").read_text())
+    assert rows[0]["episodes"] == 3 and "normalized_score" in rows[0] and rows[0]["success_rate"] is not None
+    again = run(
+        tmp_path, "eval", str(model_file), "--episodes", "3", "--n-envs", "1", "--json", "again.json", "--no-progress"
+    )
+    assert again.returncode == 0, again.stderr
+    assert json.loads((tmp_path / "again.json").read_text())[0]["mean_return"] == rows[0]["mean_return"]  # fixed seeds
+
+    for video in ("episode.gif", "episode.mp4"):
+        enjoyed = run(tmp_path, "enjoy", str(model_file), "--video", video, "--max-steps", "25")
+        assert enjoyed.returncode == 0, enjoyed.stderr
+        frames = iio.imread(tmp_path / video)
+        assert frames.shape[0] >= 20 and frames.ndim == 4
+        assert np.abs(frames[0].astype(int) - frames[-1].astype(int)).sum() > 0  # the point moved
+
+    benched = run(
+        tmp_path,
+        "bench",
+        str(model_file),
+        "--seconds",
+        "0.3",
+        "--batch",
+        "8",
+        "--scores",
+        "eval.json",
+        "--out",
+        "bench",
+    )
+    assert benched.returncode == 0, benched.stderr
+    assert "decisions/s" in (tmp_path / "bench" / "bench.md").read_text()
+    assert (tmp_path / "bench" / "bench.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_killed_run_resumes_from_its_last_checkpoint(umaze_small: str, tmp_path: Path) -> None:
+    env = {**os.environ, "HABI_ZOO_CACHE": str(tmp_path / "cache")}
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "habi_zoo.cli.main",
+            "train",
+            "--algo",
+            "dql",
+            "--env",
+            "maze2d-umaze",
+            "-n",
+            "1500",
+            "--save-freq",
+            "20",
+            "--no-progress",
+            *TINY_HP,
+        ],
+        cwd=tmp_path,
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    checkpoints = tmp_path / "logs" / "dql" / "maze2d-umaze_1" / "checkpoints"
+    deadline = time.time() + 120
+    while not list(checkpoints.glob("step_*.state.safetensors")) and time.time() < deadline:
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait(timeout=30)
+    states = sorted(checkpoints.glob("step_*.state.safetensors"), key=lambda p: int(p.name.split("_")[1].split(".")[0]))
+    last_step = int(states[-1].name.split("_")[1].split(".")[0])
+    assert last_step < 1500
+    resumed = run(tmp_path, "train", "--algo", "dql", "--env", "maze2d-umaze", "--resume", "--no-progress")
+    assert resumed.returncode == 0, resumed.stderr
+    assert f"from step {last_step}" in resumed.stdout
+    assert DQL.load(tmp_path / "logs" / "dql" / "maze2d-umaze_1" / "dql-maze2d-umaze.zip").num_timesteps == 1500
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (("train", "--algo", "ppo", "--env", "maze2d-umaze"), "usage: habi-zoo train"),
+        (("train", "--algo", "dql", "--env", "maze2d-umazz"), "Did you mean: maze2d-umaze"),
+        (("train", "--algo", "dql", "--env", "maze2d-umaze", "--hp", "etta=1"), "unknown DQL hyperparameter 'etta'"),
+        (("train", "--algo", "dql", "--env", "maze2d-umaze", "--resume"), "--resume: no run of dql"),
+        (("eval", "dql-maze2d-umze"), "Did you mean: dql-maze2d-umaze"),
+        (("eval", "hi-kitchen-partial"), "cannot be obtained offline"),
+        (("enjoy", "dql-maze2d-umaze", "--video", "out.avi"), "--video must end in .mp4 or .gif"),
+        (("bench",), "usage: habi-zoo bench"),
+    ],
+)
+def test_bad_arguments_exit_2_with_a_clear_message(tmp_path: Path, args: tuple[str, ...], message: str) -> None:
+    result = run(tmp_path, *args, timeout=120)
+    assert result.returncode == 2
+    assert message in result.stderr
+    assert "Traceback" not in result.stderr

@@ -236,6 +236,14 @@ checkpoints:
     dataset_id: habi-zoo/pointmaze/umaze-v2
     teacher: dv-maze2d-umaze
     reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-umaze`
+  hi-dql-maze2d-umaze:
+    algo: hi
+    task: maze2d-umaze
+    status: not_trained
+    dataset_id: habi-zoo/pointmaze/umaze-v2
+    teacher: dql-maze2d-umaze
+    reason: not trained yet (HI habitized from the DQL teacher instead of DV); its dataset is regenerated
+      with `habi-zoo datasets generate maze2d-umaze`
   hi-maze2d-medium:
     algo: hi
     task: maze2d-medium
@@ -243,6 +251,14 @@ checkpoints:
     dataset_id: habi-zoo/pointmaze/medium-v2
     teacher: dv-maze2d-medium
     reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-medium`
+  hi-dql-maze2d-medium:
+    algo: hi
+    task: maze2d-medium
+    status: not_trained
+    dataset_id: habi-zoo/pointmaze/medium-v2
+    teacher: dql-maze2d-medium
+    reason: not trained yet (HI habitized from the DQL teacher instead of DV); its dataset is regenerated
+      with `habi-zoo datasets generate maze2d-medium`
   hi-maze2d-large:
     algo: hi
     task: maze2d-large
@@ -250,6 +266,14 @@ checkpoints:
     dataset_id: habi-zoo/pointmaze/large-v2
     teacher: dv-maze2d-large
     reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-large`
+  hi-dql-maze2d-large:
+    algo: hi
+    task: maze2d-large
+    status: not_trained
+    dataset_id: habi-zoo/pointmaze/large-v2
+    teacher: dql-maze2d-large
+    reason: not trained yet (HI habitized from the DQL teacher instead of DV); its dataset is regenerated
+      with `habi-zoo datasets generate maze2d-large`
   hi-hopper-medium:
     algo: hi
     task: hopper-medium

@@ -49,7 +49,7 @@ def evaluate_models(
     progress: bool = True,
 ) -> list[dict[str, Any]]:
     from habi_zoo.algos import load_model
-    from habi_zoo.evaluation import evaluate, normalized_score
+    from habi_zoo.evaluation import evaluate
 
     rows = []
     for name in names:
@@ -59,15 +59,28 @@ def evaluate_models(
         if task is None:
             raise ValueError(f"{name}: the checkpoint records no task; it cannot be evaluated by name")
         result = evaluate(model, task, episodes, n_envs, seed, deterministic, name=str(name), progress=progress)
-        try:
-            scores = normalized_score(model.dataset_id, result.returns)
-        except Exception:  # the dataset (and so its reference scores) is not on this machine
-            scores = None
+        scores = model_scores(model, result.returns)
         rows.append(
             result.summary(scores)
             | {"algo": model.algorithm_name, "n_candidates": getattr(model, "n_candidates", None)}
         )
     return rows
+
+
+def model_scores(model: Any, returns: list[float]) -> Any:
+    """Normalized scores with the training dataset's own references: from the dataset when it is on
+    disk, else as recorded in the checkpoint; None when neither is known."""
+    import numpy as np
+
+    from habi_zoo.evaluation import normalized_score
+
+    try:
+        return normalized_score(model.dataset_id, returns)
+    except Exception:  # the dataset is not on this machine
+        refs = getattr(model, "dataset_ref_scores", None)
+        if refs is None:
+            return None
+        return 100.0 * (np.asarray(returns, dtype=np.float64) - refs[0]) / (refs[1] - refs[0])
 
 
 def format_table(rows: list[dict[str, Any]]) -> str:

@@ -90,6 +90,8 @@ class OfflineAlgorithm(BaseAlgorithm):
         self.n_envs = 1
         self.dataset: OfflineDataset | None = None
         self.task_name: str | None = None
+        self.dataset_ref_scores: tuple[float, float] | None = None
+        """(ref_min, ref_max) of the training dataset, kept so scores can be normalized without it."""
         self.teacher_name: str | None = None
         if env is not None:
             try:  # lets EvalCallback see a training env of its own type
@@ -135,6 +137,7 @@ class OfflineAlgorithm(BaseAlgorithm):
             self._check_same_spec(dataset)
         self.dataset = dataset
         self.task_name = dataset.task.name if dataset.task else None
+        self.dataset_ref_scores = dataset.ref_scores
         self._set_spec(
             dataset.observation_space,
             dataset.action_space,
@@ -346,7 +349,8 @@ class OfflineAlgorithm(BaseAlgorithm):
             "obs_keys": list(self.obs_keys) if self.obs_keys else None,
             "normalizer": self.obs_normalizer.to_dict(),
             "sampler": self._sampler_settings(),
-            "dataset": {"id": self.dataset_id, "checksum": self.dataset_checksum},
+            "dataset": {"id": self.dataset_id, "checksum": self.dataset_checksum,
+                        "ref_scores": list(self.dataset_ref_scores) if self.dataset_ref_scores else None},
             "task": self.task_name,
             "teacher_name": self.teacher_name,
             "seed": self.seed,
@@ -417,6 +421,8 @@ class OfflineAlgorithm(BaseAlgorithm):
         except (KeyError, TypeError, ValueError) as exc:
             raise CheckpointError(f"{path}: config.json is incomplete or invalid: {exc}") from exc
         model.teacher_name = config.get("teacher_name")
+        refs = config["dataset"].get("ref_scores")
+        model.dataset_ref_scores = (float(refs[0]), float(refs[1])) if refs else None
         model.task_name = config.get("task")
         model._setup_model()
         load_state_strict(model.policy, tensors, str(path))

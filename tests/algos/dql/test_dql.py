@@ -59,6 +59,7 @@ def test_save_load_gives_identical_deterministic_actions(maze_model: tuple[DQL, 
     model.save(tmp_path / "dql")
     loaded = DQL.load(tmp_path / "dql")
     assert loaded.obs_keys == ("observation", "desired_goal") and loaded.dataset_checksum == model.dataset_checksum
+    assert loaded.dataset_ref_scores == model.dataset_ref_scores is not None  # scores work without the dataset
     obs = {"observation": model.dataset.observations[:8, :4], "desired_goal": model.dataset.observations[:8, 4:]}
     np.testing.assert_array_equal(loaded.predict(obs, deterministic=True)[0], model.predict(obs, deterministic=True)[0])
     with zipfile.ZipFile(tmp_path / "dql.zip") as zf:

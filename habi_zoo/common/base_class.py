@@ -349,8 +349,11 @@ class OfflineAlgorithm(BaseAlgorithm):
             "obs_keys": list(self.obs_keys) if self.obs_keys else None,
             "normalizer": self.obs_normalizer.to_dict(),
             "sampler": self._sampler_settings(),
-            "dataset": {"id": self.dataset_id, "checksum": self.dataset_checksum,
-                        "ref_scores": list(self.dataset_ref_scores) if self.dataset_ref_scores else None},
+            "dataset": {
+                "id": self.dataset_id,
+                "checksum": self.dataset_checksum,
+                "ref_scores": list(self.dataset_ref_scores) if self.dataset_ref_scores else None,
+            },
             "task": self.task_name,
             "teacher_name": self.teacher_name,
             "seed": self.seed,

@@ -1,9 +1,19 @@
-"""Exponential moving averages of network weights."""
+"""Exponential moving averages and frozen copies of network weights (EMA actors, target critics)."""
 
 from __future__ import annotations
 
+import copy
+from typing import TypeVar
+
 import torch
 from torch import nn
+
+ModuleT = TypeVar("ModuleT", bound=nn.Module)
+
+
+def frozen_copy(module: ModuleT) -> ModuleT:
+    """A deep copy without gradients: the start of an EMA or target network."""
+    return copy.deepcopy(module).requires_grad_(False)
 
 
 @torch.no_grad()

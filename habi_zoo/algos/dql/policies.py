@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import copy
 from collections.abc import Sequence
 
 import torch
 from torch import nn
 
+from habi_zoo.common.ema import frozen_copy
 from habi_zoo.nn.critics import TwinQ
 from habi_zoo.nn.embeddings import TimeEmbedding
 from habi_zoo.nn.mlp import build_mlp
@@ -39,6 +39,6 @@ class DQLPolicy(nn.Module):
     ) -> None:
         super().__init__()
         self.actor = NoiseNet(obs_dim, act_dim, hidden, time_dim)
-        self.actor_ema = copy.deepcopy(self.actor).requires_grad_(False)
+        self.actor_ema = frozen_copy(self.actor)
         self.critic = TwinQ(obs_dim, act_dim, critic_hidden)
-        self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)
+        self.critic_target = frozen_copy(self.critic)

@@ -9,9 +9,8 @@ action. It replans at every step.
 
 from __future__ import annotations
 
-import copy
 from collections.abc import Callable
-from typing import Any, ClassVar, TypeVar
+from typing import Any, ClassVar
 
 import numpy as np
 import torch
@@ -23,7 +22,7 @@ from habi_zoo.algos.dql.policies import NoiseNet
 from habi_zoo.algos.dv.config import DVConfig
 from habi_zoo.algos.dv.returns import returns_to_go, shaped_rewards
 from habi_zoo.common.base_class import OfflineAlgorithm
-from habi_zoo.common.ema import ema_update, hard_update
+from habi_zoo.common.ema import ema_update, frozen_copy, hard_update
 from habi_zoo.diffusion.sampler import ddpm_sample, epsilon_loss
 from habi_zoo.diffusion.schedules import ContinuousVP, DiscreteSchedule
 from habi_zoo.diffusion.solvers import continuous_epsilon_loss, ddim_sample
@@ -37,22 +36,15 @@ class DVPolicy(nn.Module):
     def __init__(self, obs_dim: int, act_dim: int, cfg: DVConfig) -> None:
         super().__init__()
         self.planner = DiT1d(obs_dim, cfg.horizon, cfg.d_model, cfg.depth, cfg.n_heads, cfg.time_dim)
-        self.planner_ema = _frozen_copy(self.planner)
+        self.planner_ema = frozen_copy(self.planner)
         self.invdyn = NoiseNet(2 * obs_dim, act_dim, cfg.invdyn_hidden_sizes, cfg.invdyn_time_dim)
-        self.invdyn_ema = _frozen_copy(self.invdyn)
+        self.invdyn_ema = frozen_copy(self.invdyn)
         self.critic: nn.Module
         if cfg.value_mode == "horizon_critic":
             self.critic = HorizonCritic(obs_dim, cfg.horizon, cfg.d_model, cfg.critic_depth, cfg.n_heads)
         else:
             self.critic = StateValue(obs_dim)
-            self.critic_target = _frozen_copy(self.critic)
-
-
-ModuleT = TypeVar("ModuleT", bound=nn.Module)
-
-
-def _frozen_copy(module: ModuleT) -> ModuleT:
-    return copy.deepcopy(module).requires_grad_(False)
+            self.critic_target = frozen_copy(self.critic)
 
 
 class DV(OfflineAlgorithm):
@@ -204,8 +196,8 @@ class DV(OfflineAlgorithm):
         if not self.config.bf16_inference:
             return ema
         if self._bf16_planner is None or self._bf16_planner_step != self.num_timesteps:
-            copy_ = _frozen_copy(ema).to(torch.bfloat16)
-            copy_.time = _frozen_copy(ema.time)
+            copy_ = frozen_copy(ema).to(torch.bfloat16)
+            copy_.time = frozen_copy(ema.time)
             self._bf16_planner, self._bf16_planner_step = copy_, self.num_timesteps
         planner = self._bf16_planner
         return lambda x, t: planner(x.to(torch.bfloat16), t).float()

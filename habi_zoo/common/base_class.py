@@ -273,6 +273,13 @@ class OfflineAlgorithm(BaseAlgorithm):
         actions = actions.reshape(-1, *self.action_space.shape)
         return (actions[0] if single else actions), state
 
+    def _teacher_batch(self, obs_batch: np.ndarray) -> torch.Tensor:
+        """Flat observations (B, obs_dim) in observation units -> normalized tensor (for ``propose``)."""
+        obs = np.asarray(obs_batch, dtype=np.float32)
+        if obs.ndim != 2 or obs.shape[1] != self.obs_dim:
+            raise ValueError(f"propose() expects flat observations of shape (B, {self.obs_dim}), got {obs.shape}")
+        return torch.from_numpy(self.obs_normalizer.normalize(obs)).to(self.device)
+
     # ---- learn ------------------------------------------------------------------------------
 
     def _init_callback(self, callback: MaybeCallback, progress_bar: bool = False) -> BaseCallback:

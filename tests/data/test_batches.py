@@ -63,27 +63,10 @@ def test_window_arguments_are_checked() -> None:
         _two_episode_dataset().windows(horizon=0, stride=1)
 
 
-def test_episode_arrays_must_have_one_more_observation_than_actions() -> None:
-    with pytest.raises(ValueError, match="expected 3 observations for 2 actions"):
-        OfflineDataset.from_episode_arrays(
-            [np.zeros((2, 1))],
-            [np.zeros((2, 1))],
-            [np.zeros(2)],
-            [np.zeros(2, bool)],
-            [np.zeros(2, bool)],
-            observation_space=spaces.Box(-1, 1, (1,)),
-            action_space=spaces.Box(-1, 1, (1,)),
-            obs_keys=None,
-            dataset_id="test/bad-v0",
-        )
-
-
-def test_in_memory_checksum_tracks_content() -> None:
-    a, b = _two_episode_dataset(), _two_episode_dataset()
-    assert a.checksum == b.checksum
-    ep = [np.zeros((3, 1), np.float32)]
-    c = OfflineDataset.from_episode_arrays(
-        ep,
+def _one_episode(n_observations: int, dataset_id: str) -> OfflineDataset:
+    """One episode of 2 zero actions with ``n_observations`` zero observations (3 is consistent)."""
+    return OfflineDataset.from_episode_arrays(
+        [np.zeros((n_observations, 1), np.float32)],
         [np.zeros((2, 1))],
         [np.zeros(2)],
         [np.zeros(2, bool)],
@@ -91,6 +74,16 @@ def test_in_memory_checksum_tracks_content() -> None:
         observation_space=spaces.Box(-1, 1, (1,)),
         action_space=spaces.Box(-1, 1, (1,)),
         obs_keys=None,
-        dataset_id="test/other-v0",
+        dataset_id=dataset_id,
     )
-    assert c.checksum != a.checksum
+
+
+def test_episode_arrays_must_have_one_more_observation_than_actions() -> None:
+    with pytest.raises(ValueError, match="expected 3 observations for 2 actions"):
+        _one_episode(2, "test/bad-v0")
+
+
+def test_in_memory_checksum_tracks_content() -> None:
+    a, b = _two_episode_dataset(), _two_episode_dataset()
+    assert a.checksum == b.checksum
+    assert _one_episode(3, "test/other-v0").checksum != a.checksum

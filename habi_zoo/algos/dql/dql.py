@@ -161,11 +161,8 @@ class DQL(OfflineAlgorithm):
     def propose(self, obs_batch: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
         """The teacher interface: flat observations (B, obs_dim) in observation units ->
         candidate actions (B, n, act_dim) in action units and their values min(Q1', Q2') (B, n)."""
-        obs = np.asarray(obs_batch, dtype=np.float32)
-        if obs.ndim != 2 or obs.shape[1] != self.obs_dim:
-            raise ValueError(f"propose() expects flat observations of shape (B, {self.obs_dim}), got {obs.shape}")
         with torch.inference_mode():
-            normalized = torch.from_numpy(self.obs_normalizer.normalize(obs)).to(self.device)
+            normalized = self._teacher_batch(obs_batch)
             actions, values = self._candidates(normalized, n)
         return self.unscale_action(actions.cpu().numpy()), values.cpu().numpy()
 

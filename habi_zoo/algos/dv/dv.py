@@ -267,17 +267,15 @@ class DV(OfflineAlgorithm):
     def propose(self, obs_batch: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
         """The teacher interface: flat observations (B, obs_dim) -> actions (B, n, act_dim) toward each
         of n sampled plans, in action units, and the plans' values (B, n)."""
-        obs = np.asarray(obs_batch, dtype=np.float32)
-        if obs.ndim != 2 or obs.shape[1] != self.obs_dim:
-            raise ValueError(f"propose() expects flat observations of shape (B, {self.obs_dim}), got {obs.shape}")
         with torch.inference_mode():
-            normalized = torch.from_numpy(self.obs_normalizer.normalize(obs)).to(self.device)
+            normalized = self._teacher_batch(obs_batch)
             plans = self._sample_plans(normalized, n)
             values = self._plan_values(plans)
             actions = self._actions_towards(
                 normalized.repeat_interleave(n, dim=0), plans[:, :, 1].reshape(-1, self.obs_dim)
             )
-        return self.unscale_action(actions.view(obs.shape[0], n, self.act_dim).cpu().numpy()), values.cpu().numpy()
+        batch = normalized.shape[0]
+        return self.unscale_action(actions.view(batch, n, self.act_dim).cpu().numpy()), values.cpu().numpy()
 
     def _sampler_settings(self) -> dict[str, Any]:
         return {"n_candidates": self.n_candidates}

@@ -52,6 +52,8 @@ class EvalResult:
     successes: list[bool] | None
     decisions: int
     decision_seconds: float
+    action_digests: list[str] | None = None
+    """Per episode, a sha256 of every action taken: equal digests mean the very same episode."""
 
     @property
     def mean_return(self) -> float:
@@ -90,9 +92,13 @@ def evaluate(
 ) -> EvalResult:
     """Run ``episodes`` episodes of ``model.predict`` in ``n_envs`` copies of the task's eval env.
 
-    Episode i is reset with ``seed + i``, whatever env runs it, so results do not depend on n_envs.
-    Observations of the active envs are batched into one ``predict`` call per step.
+    Episode i is reset with ``seed + i``, whatever env runs it. Observations of the active envs
+    are batched into one ``predict`` call per step. With one env the model's sampler is also
+    reseeded with ``seed + i`` at each episode start, so every episode's numbers depend on its seed
+    alone: a split of the episodes over processes (habi_zoo.distributed) gives the same returns.
+    With several envs the sampler's noise is shared by the batch, so returns also depend on n_envs.
     """
+    import hashlib
     import time
 
     from tqdm.auto import tqdm
@@ -104,6 +110,7 @@ def evaluate(
     envs = [make_env(task) for _ in range(min(n_envs, episodes))]
     returns: list[float] = [0.0] * episodes
     successes: list[bool] = [False] * episodes
+    digests = [hashlib.sha256() for _ in range(episodes)]
     saw_success = False
     running: dict[int, tuple[int, Any]] = {}  # env index -> (episode, last observation)
     next_episode, decisions, seconds = 0, 0, 0.0
@@ -111,6 +118,8 @@ def evaluate(
 
     def start(env_index: int) -> None:
         nonlocal next_episode
+        if len(envs) == 1 and hasattr(model, "set_random_seed"):
+            model.set_random_seed(seed + next_episode)
         obs, _ = envs[env_index].reset(seed=seed + next_episode)
         running[env_index] = (next_episode, obs)
         next_episode += 1
@@ -128,6 +137,7 @@ def evaluate(
             decisions += len(order)
             for row, i in enumerate(order):
                 episode, _ = running[i]
+                digests[episode].update(np.ascontiguousarray(actions[row], dtype=np.float32).tobytes())
                 obs, reward, terminated, truncated, info = envs[i].step(actions[row])
                 returns[episode] += float(reward)
                 if "success" in info:
@@ -145,7 +155,17 @@ def evaluate(
         for env in envs:
             env.close()
     dataset_id = getattr(model, "dataset_id", "")
-    return EvalResult(name, task, dataset_id, episodes, returns, successes if saw_success else None, decisions, seconds)
+    return EvalResult(
+        name,
+        task,
+        dataset_id,
+        episodes,
+        returns,
+        successes if saw_success else None,
+        decisions,
+        seconds,
+        [d.hexdigest()[:16] for d in digests],
+    )
 
 
 def _stack(observations: list[Any]) -> Any:

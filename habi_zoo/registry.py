@@ -230,3 +230,45 @@ def _bundled(relative: str) -> Path | None:
     except FileNotFoundError:
         return None
     return candidate if candidate.is_file() else None
+
+
+def bundle(
+    name: str,
+    source: Path,
+    results: dict[str, Any] | None = None,
+    budget: dict[str, Any] | None = None,
+    registry: Path | None = None,
+    zoo_dir: Path | None = None,
+) -> Entry:
+    """Copy a trained checkpoint to ``zoo/<name>.zip`` (or ``zoo_dir``) and record it (sha256, budget, results).
+
+    The checkpoint must hold the entry's algorithm and task; an HI records its teacher's name,
+    which becomes the entry's teacher. The copy is atomic, and the registry is written last.
+    """
+    from habi_zoo.common.checkpoint import read_checkpoint
+
+    registry = registry or registry_path()
+    entries = load_registry(registry)
+    if name not in entries:
+        raise RegistryError(f"{name!r} is not in {registry}.{did_you_mean(name, entries)}")
+    entry = entries[name]
+    config = read_checkpoint(source)[0]
+    algorithm, task = str(config.get("algorithm", "")).lower(), config.get("task")
+    if (algorithm, task) != (entry.algo, entry.task):
+        raise RegistryError(
+            f"{source} holds {algorithm or '?'} on {task or '?'}; the entry {name!r} is {entry.algo} on {entry.task}"
+        )
+    zoo_dir = zoo_dir or resource_path("zoo")
+    zoo_dir.mkdir(parents=True, exist_ok=True)
+    target = zoo_dir / f"{name}.zip"
+    tmp = target.with_suffix(".zip.tmp")
+    tmp.write_bytes(Path(source).read_bytes())
+    os.replace(tmp, target)
+    entry.status, entry.file, entry.sha256 = "bundled", target.name, sha256_file(target)
+    entry.bundled_path, entry.reason = f"zoo/{target.name}", None
+    entry.dataset_id = config.get("dataset", {}).get("id", entry.dataset_id)
+    if algorithm == "hi" and config.get("teacher_name"):
+        entry.teacher = str(config["teacher_name"])
+    entry.budget, entry.results = budget, results
+    save_registry(entries, registry)
+    return entry

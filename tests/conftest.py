@@ -39,6 +39,16 @@ def umaze_small(datasets_root: Path) -> str:
     )
 
 
+@pytest.fixture(scope="session")
+def medium_small(datasets_root: Path) -> str:
+    """habi-zoo/pointmaze/medium-v2 regenerated with 20k steps of the recipe."""
+    from habi_zoo.data.generate.pointmaze import PointMazeRecipe, generate_pointmaze
+
+    return generate_pointmaze(
+        "maze2d-medium", PointMazeRecipe(steps=SMALL_STEPS, ref_episodes=SMALL_REF_EPISODES), progress=False
+    )
+
+
 @pytest.fixture()
 def empty_root(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
     """A datasets folder of this test alone, with nothing in it."""

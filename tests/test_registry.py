@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import subprocess
@@ -167,3 +168,43 @@ def test_list_command_shows_availability(hub: FakeHub) -> None:
     )
     assert result.returncode == 0
     assert "hi-kitchen-partial" in result.stdout and "cannot be obtained offline" in result.stdout
+
+
+def test_bundle_records_file_budget_and_results_and_refuses_mismatches(
+    umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from habi_zoo.cli.zoo import eval_results
+    from habi_zoo.registry import bundle, sha256_file
+
+    registry = tmp_path / "checkpoints.yaml"
+    shutil.copy(checkpoints_file(), registry)
+    model = DQL("MlpPolicy", "maze2d-umaze", seed=0, **TINY).learn(5, log_interval=0)
+    model.save(tmp_path / "run.zip")
+    rows = [
+        {
+            "name": "run.zip",
+            "normalized_score": 12.34567,
+            "normalized_score_se": 1.0,
+            "mean_return": 40.0,
+            "return_se": 2.0,
+            "success_rate": 0.5,
+            "episodes": 100,
+            "decisions_per_second": 1234.56,
+            "n_envs": 10,
+        }
+    ]
+    (tmp_path / "eval.json").write_text(json.dumps(rows))
+    results = eval_results(tmp_path / "eval.json", "run.zip")
+    assert results["normalized_score"] == 12.346 and results["n_envs"] == 10
+
+    entry = bundle(NAME, tmp_path / "run.zip", results, {"gradient_steps": 5}, registry, tmp_path / "zoo")
+    saved = load_registry(registry)[NAME]
+    assert saved.status == "bundled" and saved.results == results and saved.budget == {"gradient_steps": 5}
+    assert saved.sha256 == sha256_file(tmp_path / "zoo" / f"{NAME}.zip") == entry.sha256
+
+    before = registry.read_text()
+    with pytest.raises(RegistryError, match="the entry 'dv-maze2d-umaze' is dv"):
+        bundle("dv-maze2d-umaze", tmp_path / "run.zip", None, None, registry, tmp_path / "zoo")
+    with pytest.raises(RegistryError, match="not in"):
+        bundle("dql-maze2d-umase", tmp_path / "run.zip", None, None, registry, tmp_path / "zoo")
+    assert registry.read_text() == before  # nothing recorded by a refused bundle

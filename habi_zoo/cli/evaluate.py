@@ -9,9 +9,10 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from habi_zoo.cli.train import run_dirs
+from habi_zoo.cli.train import parse_overrides, run_dirs
 from habi_zoo.common.checkpoint import CheckpointError
 from habi_zoo.data.tasks import UnknownTaskError, get_task
+from habi_zoo.distributed.runtime import RayNotInstalledError
 from habi_zoo.registry import RegistryError
 
 
@@ -34,7 +35,17 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--seed", type=int, default=0, help="episode i starts with seed + i")
     parser.add_argument("--stochastic", action="store_true", help="sample actions instead of deterministic=True")
     parser.add_argument("--n-candidates", type=int, help="override the models' candidates per decision")
+    parser.add_argument(
+        "--sampler",
+        nargs="*",
+        default=[],
+        metavar="KEY=VALUE",
+        help="other inference settings, e.g. sampling_steps=10 for DV (a wrong key lists the valid ones)",
+    )
     parser.add_argument("--json", type=Path, help="write the results as JSON")
+    parser.add_argument("--ray", action="store_true", help="split the episodes over the workers of a local Ray")
+    parser.add_argument("--address", help="split the episodes over the Ray cluster at this address")
+    parser.add_argument("--shards", type=int, help="with Ray: episode blocks (default: the cluster's CPUs)")
     parser.add_argument("--no-progress", action="store_true")
     return parser
 
@@ -47,22 +58,36 @@ def evaluate_models(
     deterministic: bool,
     n_candidates: int | None = None,
     progress: bool = True,
+    ray_address: str | None = None,
+    use_ray: bool = False,
+    shards: int | None = None,
+    sampler: dict[str, Any] | None = None,
 ) -> list[dict[str, Any]]:
+    """One summary row per model. With ``use_ray`` (a local Ray) or ``ray_address`` the episodes are
+    split over Ray workers; the returns equal the single process's with ``n_envs=1``."""
     from habi_zoo.algos import load_model
     from habi_zoo.evaluation import evaluate
 
     rows = []
     for name in names:
-        overrides = {"n_candidates": n_candidates} if n_candidates else {}
+        overrides = ({"n_candidates": n_candidates} if n_candidates else {}) | (sampler or {})
         model = load_model(name, **overrides)
         task = model.task_name
         if task is None:
             raise ValueError(f"{name}: the checkpoint records no task; it cannot be evaluated by name")
-        result = evaluate(model, task, episodes, n_envs, seed, deterministic, name=str(name), progress=progress)
+        if use_ray or ray_address:
+            from habi_zoo.distributed.evaluation import distributed_evaluate
+
+            result = distributed_evaluate(
+                str(name), task, episodes, seed, deterministic, n_envs, shards, overrides, ray_address
+            )
+        else:
+            result = evaluate(model, task, episodes, n_envs, seed, deterministic, name=str(name), progress=progress)
         scores = model_scores(model, result.returns)
         rows.append(
             result.summary(scores)
             | {"algo": model.algorithm_name, "n_candidates": getattr(model, "n_candidates", None)}
+            | {"sampler": model._sampler_settings(), "seed": seed, "n_envs": n_envs, "deterministic": deterministic}
         )
     return rows
 
@@ -123,8 +148,12 @@ def main(argv: Sequence[str] | None = None) -> int:
             not args.stochastic,
             args.n_candidates,
             progress=not args.no_progress,
+            ray_address=args.address,
+            use_ray=args.ray,
+            shards=args.shards,
+            sampler=parse_overrides(args.sampler),
         )
-    except (RegistryError, CheckpointError, UnknownTaskError, ValueError) as exc:
+    except (RegistryError, CheckpointError, UnknownTaskError, ValueError, RayNotInstalledError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     print(format_table(rows))

@@ -9,7 +9,7 @@ from habi_zoo import __version__
 
 
 def _commands() -> dict[str, Callable[[Sequence[str] | None], int]]:
-    from habi_zoo.cli import bench, datasets, enjoy, evaluate, train, zoo
+    from habi_zoo.cli import bench, datasets, enjoy, evaluate, sweep, train, zoo
 
     return {
         "datasets": datasets.main,
@@ -17,9 +17,11 @@ def _commands() -> dict[str, Callable[[Sequence[str] | None], int]]:
         "eval": evaluate.main,
         "enjoy": enjoy.main,
         "bench": bench.main,
+        "sweep": sweep.main,
         "list": zoo.list_main,
         "download": zoo.download_main,
         "upload": zoo.upload_main,
+        "bundle": zoo.bundle_main,
     }
 
 
@@ -31,9 +33,11 @@ commands:
   eval       evaluate checkpoints side by side on fixed seeds
   enjoy      watch a model, or record it to mp4/gif headless
   bench      decision speed side by side, a table and a score/frequency plot
+  sweep      multi-seed train -> evaluate jobs on Ray, a mean +- SE table (habi-zoo[ray])
   list       every checkpoint of the registry and where its file is
   download   fetch and verify a registered checkpoint (habi-zoo download NAME)
   upload     publish a checkpoint with a model card (habi-zoo upload NAME --repo-id ORG/NAME)
+  bundle     copy a trained checkpoint into zoo/ with its budget and results (habi-zoo bundle NAME FILE)
 
 habi-zoo {version}"""
 

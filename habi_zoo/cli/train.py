@@ -24,6 +24,7 @@ from stable_baselines3.common.logger import configure
 from habi_zoo.common.base_class import OfflineAlgorithm
 from habi_zoo.data.minari_io import DatasetCorruptError, DatasetNotFoundError
 from habi_zoo.data.tasks import UnknownTaskError, get_task
+from habi_zoo.distributed.runtime import RayNotInstalledError
 from habi_zoo.registry import RegistryError
 
 ALGO_NAMES = ("dql", "dv", "hi")
@@ -103,6 +104,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--save-freq", type=int, default=1000, help="checkpoint every K steps (0: only at the end)")
     parser.add_argument("--log-interval", type=int, default=100)
     parser.add_argument("--resume", action="store_true", help="continue the newest run of this algo and task")
+    parser.add_argument(
+        "--label-workers", type=int, help="HI only: label the teacher's states on this many Ray workers first"
+    )
+    parser.add_argument("--address", help="HI only: label on the Ray cluster at this address (implies Ray)")
     parser.add_argument("--no-progress", action="store_true")
     return parser
 
@@ -130,6 +135,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         RegistryError,
         ValueError,
         FileNotFoundError,
+        RayNotInstalledError,
     ) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -190,6 +196,8 @@ def _train(args: argparse.Namespace, argv: list[str]) -> int:
     model.set_logger(
         configure(str(run_dir), ["stdout", "csv", "tensorboard"] if not args.no_progress else ["csv", "tensorboard"])
     )
+    if args.algo == "hi" and (args.label_workers or args.address) and remaining > 0:
+        model.label(progress=not args.no_progress, workers=args.label_workers, address=args.address)
     if remaining > 0:
         model.learn(
             remaining,

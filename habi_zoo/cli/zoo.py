@@ -1,10 +1,13 @@
-"""``habi-zoo list``, ``habi-zoo download NAME``, ``habi-zoo upload NAME --repo-id ORG/NAME``."""
+"""``habi-zoo list``, ``download NAME``, ``upload NAME --repo-id ORG/NAME``, ``bundle NAME FILE``."""
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
 
 from habi_zoo.registry import RegistryError
 
@@ -59,4 +62,56 @@ def upload_main(argv: Sequence[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     print(f"uploaded {args.name} to {entry.repo_id}@{entry.revision} (sha256 {entry.sha256})")
+    return 0
+
+
+def eval_results(path: Path, name: str | None = None) -> dict[str, Any]:
+    """The registry's ``results`` from a ``habi-zoo eval --json`` file: its row for ``name`` (or its only row)."""
+    rows = json.loads(path.read_text())
+    if name is not None:
+        rows = [r for r in rows if Path(str(r["name"])).stem == Path(name).stem] or rows
+    if len(rows) != 1:
+        raise ValueError(f"{path} has {len(rows)} rows; name the model to take with --eval-name")
+    r = rows[0]
+    keep = ("normalized_score", "normalized_score_se", "mean_return", "return_se", "success_rate", "episodes")
+    out: dict[str, Any] = {k: (round(r[k], 3) if isinstance(r[k], float) else r[k]) for k in keep if k in r}
+    out["decisions_per_second"] = round(float(r["decisions_per_second"]), 1)
+    for key in ("seed", "n_envs", "sampler", "dataset_id"):
+        if key in r:
+            out[key] = r[key]
+    return out
+
+
+def bundle_main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="habi-zoo bundle",
+        description="Copy a trained checkpoint into zoo/ and record its sha256, budget and results.",
+    )
+    parser.add_argument("name", help="registry name, e.g. hi-maze2d-umaze")
+    parser.add_argument("file", type=Path, help="the trained checkpoint (.zip)")
+    parser.add_argument("--eval", type=Path, help="`habi-zoo eval --json` output with this checkpoint's row")
+    parser.add_argument("--eval-name", help="which row of --eval (default: the one named like FILE, or the only one)")
+    parser.add_argument(
+        "--extra-eval", nargs="*", default=[], metavar="LABEL=JSON", help="more results, e.g. n1=x.json"
+    )
+    parser.add_argument("--budget", nargs="*", default=[], metavar="KEY=VALUE", help="training budget facts")
+    parser.add_argument("--note", help="a sentence stored with the results")
+    args = parser.parse_args(argv)
+    from habi_zoo.cli.train import parse_overrides
+    from habi_zoo.registry import bundle
+
+    try:
+        results = eval_results(args.eval, args.eval_name or str(args.file)) if args.eval else None
+        for item in args.extra_eval:
+            label, _, path = item.partition("=")
+            if not path:
+                raise ValueError(f"--extra-eval expects LABEL=JSON, got {item!r}")
+            results = (results or {}) | {label: eval_results(Path(path))}
+        if args.note:
+            results = (results or {}) | {"note": args.note}
+        entry = bundle(args.name, args.file, results, parse_overrides(args.budget) or None)
+    except (RegistryError, ValueError, OSError, KeyError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    print(f"bundled {args.name}: {entry.bundled_path} (sha256 {entry.sha256})")
     return 0

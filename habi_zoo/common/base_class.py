@@ -244,8 +244,24 @@ class OfflineAlgorithm(BaseAlgorithm):
         return {}
 
     def _apply_sampler_settings(self, settings: dict[str, Any]) -> None:
+        known = self._sampler_settings()
         for key, value in settings.items():
-            setattr(self, key, value)
+            if key not in known:
+                raise ValueError(
+                    f"{self.algorithm_name} has no inference setting {key!r}; choose from: {', '.join(known) or 'none'}"
+                )
+            current = known[key]
+            if isinstance(current, bool) or not isinstance(current, int | float):
+                valid = isinstance(value, type(current))
+            elif isinstance(current, int):
+                valid = isinstance(value, int) and not isinstance(value, bool) and value >= 1
+            else:
+                valid = isinstance(value, int | float) and not isinstance(value, bool) and value > 0
+            if not valid:
+                raise ValueError(
+                    f"inference setting {key!r} must be like {current!r} (positive numbers), got {value!r}"
+                )
+            setattr(self, key, float(value) if isinstance(current, float) else value)
 
     # ---- predict ----------------------------------------------------------------------------
 

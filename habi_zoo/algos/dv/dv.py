@@ -73,6 +73,7 @@ class DV(OfflineAlgorithm):
         mask[:, 0] = True
         self._first_token = mask
         self.n_candidates = cfg.n_candidates
+        self.sampling_steps = cfg.sampling_steps
         self._train: dict[str, Any] | None = None
         self._bf16_planner: DiT1d | None = None
         self._bf16_planner_step = -1
@@ -210,7 +211,7 @@ class DV(OfflineAlgorithm):
             self._inference_planner(),
             self.schedule,
             (fixed.shape[0], cfg.horizon, self.obs_dim),
-            cfg.sampling_steps,
+            self.sampling_steps,
             fixed=fixed,
             mask=self._first_token,
             generator=self._generator,
@@ -278,4 +279,4 @@ class DV(OfflineAlgorithm):
         return self.unscale_action(actions.view(batch, n, self.act_dim).cpu().numpy()), values.cpu().numpy()
 
     def _sampler_settings(self) -> dict[str, Any]:
-        return {"n_candidates": self.n_candidates}
+        return {"n_candidates": self.n_candidates, "sampling_steps": self.sampling_steps}

@@ -22,6 +22,7 @@ from torch import nn
 from habi_zoo.algos.hi.config import HIConfig
 from habi_zoo.algos.hi.inference import HabitKernel
 from habi_zoo.algos.hi.labeling import (
+    LabelingJob,
     Labels,
     Teacher,
     cache_key,
@@ -87,6 +88,7 @@ class HI(OfflineAlgorithm):
         **kwargs: Any,
     ) -> None:
         self.teacher = load_teacher(teacher) if teacher is not None else None
+        self.teacher_source = str(teacher) if isinstance(teacher, str | os.PathLike) else None
         self.labels: Labels | None = None
         self.label_cache = default_cache_dir() if label_cache is True else (Path(label_cache) if label_cache else None)
         super().__init__(policy, dataset, **kwargs)
@@ -125,8 +127,8 @@ class HI(OfflineAlgorithm):
 
     # ---- stage 1 ----------------------------------------------------------------------------
 
-    def label(self, progress: bool = True) -> Labels:
-        """Label the dataset's states with the teacher (cached and resumable); returns the labels."""
+    def labeling_job(self) -> LabelingJob:
+        """What stage 1 labels: the dataset's states, the chosen rows, settings and cache folder."""
         cfg, data = self.config, self._require_dataset()
         if self.teacher is None:
             raise RuntimeError("HI needs a teacher to label its dataset: HI(policy, dataset, teacher=...)")
@@ -139,16 +141,41 @@ class HI(OfflineAlgorithm):
             "seed": cfg.label_seed,
         }
         key = cache_key(teacher_fingerprint(self.teacher), data.checksum, settings)
-        self.labels = label_states(
-            self.teacher,
+        return LabelingJob(
             data.observations,
             transition_states[chosen],
             cfg.label_candidates,
             cfg.label_stored,
             cfg.label_batch_size,
-            self.label_cache,
-            key,
+            self.label_cache / key if self.label_cache is not None and key is not None else None,
+            cfg.label_seed,
+        )
+
+    def label(self, progress: bool = True, workers: int | None = None, address: str | None = None) -> Labels:
+        """Label the dataset's states with the teacher (cached and resumable); returns the labels.
+
+        With ``workers`` or ``address`` the missing chunks are first labeled by Ray workers, each
+        loading the teacher from its checkpoint, into the same cache the single process uses.
+        """
+        job = self.labeling_job()
+        if workers is not None or address is not None:
+            from habi_zoo.distributed.labeling import distributed_label
+
+            if self.teacher_source is None:
+                raise ValueError("labeling on Ray needs the teacher as a checkpoint path or registry name")
+            distributed_label(job, self.teacher_source, workers, address)
+        folder = job.folder
+        self.labels = label_states(
+            self.teacher,  # type: ignore[arg-type]
+            job.states,
+            job.state_index,
+            job.n_candidates,
+            job.n_stored,
+            job.batch_size,
+            folder.parent if folder is not None else None,
+            folder.name if folder is not None else None,
             progress,
+            seed=job.seed,
         )
         self._train = None
         return self.labels
@@ -305,6 +332,20 @@ class HI(OfflineAlgorithm):
             np.clip(actions, self._act_low, self._act_high, out=actions)
         actions = actions.reshape(-1, *self.action_space.shape)
         return (actions[0] if single else actions), state
+
+    def sample_actions(self, obs_batch: Any, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """The habit's action distribution: n decoded prior samples per state and their critic values.
+
+        Observations (B, obs_dim) flat, or a dict batch -> actions (B, n, act_dim) in action units and
+        values (B, n). These are the candidates ``predict`` chooses among, without the choice.
+        """
+        batch, _ = self.adapter.to_batch(obs_batch)
+        normalized = torch.from_numpy((batch - self.obs_normalizer.mean) / self.obs_normalizer.std).float()
+        noise = torch.randn((batch.shape[0], n, self.config.latent_dim), generator=self._generator)
+        with torch.inference_mode():
+            z, scaled = self.policy.habitual_actions(normalized, noise)
+            values = self.policy.critic(z, scaled) if self.config.use_critic else torch.zeros(z.shape[:2])
+        return self.unscale_action(scaled.numpy()), values.numpy()
 
     def _sampler_settings(self) -> dict[str, Any]:
         return {"n_candidates": self.n_candidates}

@@ -40,6 +40,27 @@ class Labels:
         return int(self.state_index.shape[0])
 
 
+@dataclass(frozen=True)
+class LabelingJob:
+    """Everything stage 1 needs besides the teacher: ``states`` (M, obs_dim) of the dataset, the
+    rows to label (S,), the candidate counts, the chunk size, the cache folder and the seed."""
+
+    states: np.ndarray
+    state_index: np.ndarray
+    n_candidates: int
+    n_stored: int
+    batch_size: int
+    folder: Path | None
+    seed: int
+
+    def missing_chunks(self) -> list[int]:
+        """Numbers of the chunks not in the cache yet (all of them without a cache)."""
+        chunks = label_chunks(self.state_index, self.batch_size)
+        if self.folder is None:
+            return list(range(len(chunks)))
+        return [k for k, rows in enumerate(chunks) if cached_chunk(chunk_path(self.folder, k), rows) is None]
+
+
 def default_cache_dir() -> Path:
     """``$HABI_ZOO_CACHE/labels`` or ``~/.cache/habi-zoo/labels``."""
     root = os.environ.get("HABI_ZOO_CACHE")
@@ -70,6 +91,57 @@ def select_states(n_states: int, max_states: int | None, seed: int) -> np.ndarra
     return np.sort(rng.choice(n_states, size=max_states, replace=False)).astype(np.int64)
 
 
+def label_chunks(state_index: np.ndarray, batch_size: int) -> list[np.ndarray]:
+    """The state rows of each labeling chunk, in order: chunk k labels ``state_index[k*B:(k+1)*B]``."""
+    return [state_index[i : i + batch_size] for i in range(0, len(state_index), batch_size)]
+
+
+def chunk_path(folder: Path, number: int) -> Path:
+    return folder / f"chunk_{number:06d}.safetensors"
+
+
+def cached_chunk(path: Path | None, rows: np.ndarray) -> dict[str, np.ndarray] | None:
+    """A finished chunk from the cache when it labels exactly ``rows``, else None."""
+    if path is None or not path.is_file():
+        return None
+    part = load_file(path)
+    return part if np.array_equal(part["state_index"], rows) else None
+
+
+def label_chunk(
+    teacher: Teacher, states: np.ndarray, rows: np.ndarray, n_candidates: int, n_stored: int, seed: int | None
+) -> dict[str, np.ndarray]:
+    """Ask the teacher about ``states[rows]``: best action and value, the first n_stored candidates.
+
+    With a ``seed``, a teacher that has ``set_random_seed`` is reseeded first, so a chunk's labels
+    do not depend on which process labels it or in what order.
+    """
+    if seed is not None and hasattr(teacher, "set_random_seed"):
+        teacher.set_random_seed(seed)
+    actions, values = teacher.propose(states[rows], n_candidates)
+    actions, values = np.asarray(actions, np.float32), np.asarray(values, np.float32)
+    if actions.shape[:2] != (len(rows), n_candidates) or values.shape != (len(rows), n_candidates):
+        raise ValueError(
+            f"teacher.propose returned actions {actions.shape} and values {values.shape}; "
+            f"expected ({len(rows)}, {n_candidates}, act_dim) and ({len(rows)}, {n_candidates})"
+        )
+    best = values.argmax(axis=1)
+    take = np.arange(len(rows))
+    return {
+        "state_index": rows,
+        "best_actions": actions[take, best],
+        "best_values": values[take, best],
+        "actions": np.ascontiguousarray(actions[:, :n_stored]),
+        "values": np.ascontiguousarray(values[:, :n_stored]),
+    }
+
+
+def save_chunk(path: Path, part: dict[str, np.ndarray]) -> None:
+    tmp = path.with_suffix(".tmp")
+    save_file(part, str(tmp))
+    os.replace(tmp, path)  # a chunk is either complete or absent
+
+
 def label_states(
     teacher: Teacher,
     states: np.ndarray,
@@ -80,40 +152,24 @@ def label_states(
     cache_dir: Path | None,
     cache_key: str | None,
     progress: bool = True,
+    seed: int | None = None,
 ) -> Labels:
-    """Label ``states[state_index]`` with the teacher, chunk by chunk, resuming from the cache."""
+    """Label ``states[state_index]`` with the teacher, chunk by chunk, resuming from the cache.
+
+    Chunk k is labeled with the teacher reseeded to ``seed + k`` when ``seed`` is given.
+    """
     folder = cache_dir / cache_key if cache_dir is not None and cache_key is not None else None
     if folder is not None:
         folder.mkdir(parents=True, exist_ok=True)
-    chunks = [state_index[i : i + batch_size] for i in range(0, len(state_index), batch_size)]
     parts: list[dict[str, np.ndarray]] = []
+    chunks = label_chunks(state_index, batch_size)
     for number, rows in enumerate(tqdm(chunks, desc="labeling with the teacher", unit="batch", disable=not progress)):
-        path = folder / f"chunk_{number:06d}.safetensors" if folder is not None else None
-        if path is not None and path.is_file():
-            part = load_file(path)
-            if np.array_equal(part["state_index"], rows):
-                parts.append(part)
-                continue
-        actions, values = teacher.propose(states[rows], n_candidates)
-        actions, values = np.asarray(actions, np.float32), np.asarray(values, np.float32)
-        if actions.shape[:2] != (len(rows), n_candidates) or values.shape != (len(rows), n_candidates):
-            raise ValueError(
-                f"teacher.propose returned actions {actions.shape} and values {values.shape}; "
-                f"expected ({len(rows)}, {n_candidates}, act_dim) and ({len(rows)}, {n_candidates})"
-            )
-        best = values.argmax(axis=1)
-        take = np.arange(len(rows))
-        part = {
-            "state_index": rows,
-            "best_actions": actions[take, best],
-            "best_values": values[take, best],
-            "actions": np.ascontiguousarray(actions[:, :n_stored]),
-            "values": np.ascontiguousarray(values[:, :n_stored]),
-        }
-        if path is not None:
-            tmp = path.with_suffix(".tmp")
-            save_file(part, str(tmp))
-            os.replace(tmp, path)  # a chunk is either complete or absent
+        path = chunk_path(folder, number) if folder is not None else None
+        part = cached_chunk(path, rows)
+        if part is None:
+            part = label_chunk(teacher, states, rows, n_candidates, n_stored, None if seed is None else seed + number)
+            if path is not None:
+                save_chunk(path, part)
         parts.append(part)
     merged = {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
     return Labels(**merged)

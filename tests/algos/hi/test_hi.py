@@ -53,6 +53,9 @@ def test_habit_follows_the_teacher_and_kl_settles(bandit_teacher: DQL, tmp_path:
     assert abs(float(habit_actions.mean()) - float(teacher_actions.mean())) < 0.1
     assert abs(float(habit_actions.mean()) - float(data.actions.mean())) > 0.4  # far from behaviour cloning
     assert abs(float(habit_actions.mean()) - PEAK) < 0.15
+    samples, sample_values = habit.sample_actions(obs[:10], 64)  # the distribution predict chooses from
+    assert samples.shape == (10, 64, 1) and sample_values.shape == (10, 64)
+    assert abs(float(samples.mean()) - PEAK) < 0.2 and float(samples.std()) > 0
     rows = list(csv.DictReader((tmp_path / "progress.csv").open()))
     assert {"train/recon", "train/kl", "train/beta", "train/critic"} <= set(rows[0])
     late_kl = np.mean([float(r["train/kl"]) for r in rows[-4:]])

@@ -7,7 +7,7 @@ SYSTEM_PACKAGES := libegl1 libgl1-mesa-dri
 export MUJOCO_GL ?= egl
 export OMP_NUM_THREADS ?= 1
 
-.PHONY: install system-deps test lint demo clean
+.PHONY: install system-deps test lint demo notebooks clean
 
 install: system-deps $(STAMP)
 
@@ -29,9 +29,13 @@ $(STAMP): pyproject.toml
 test: install
 	$(PY) -m pytest
 
+# Re-execute the notebooks in place, saving their outputs and notebooks/figures/.
+notebooks: install
+	$(PY) notebooks/run.py
+
 lint: install
-	$(PY) -m ruff check habi_zoo tests benchmarks
-	$(PY) -m ruff format --check habi_zoo tests benchmarks
+	$(PY) -m ruff check habi_zoo tests benchmarks notebooks
+	$(PY) -m ruff format --check habi_zoo tests benchmarks notebooks
 	$(PY) -m mypy
 
 # For now: regenerate a small maze2d dataset (20k of the recipe's 1M steps) and summarize it.

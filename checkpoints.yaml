@@ -4,9 +4,33 @@ checkpoints:
   dql-maze2d-umaze:
     algo: dql
     task: maze2d-umaze
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/pointmaze/umaze-v2
-    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-umaze`
+    file: dql-maze2d-umaze.zip
+    sha256: 3295f48d586a79359a26ce96ff89b2ad7c7c4129fd75aff6354683cdce35e1c9
+    bundled_path: zoo/dql-maze2d-umaze.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      hidden_sizes:
+      - 128
+      - 128
+      - 128
+      batch_size: 256
+      seed: 0
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 6.508
+      normalized_score_se: 2.316
+      mean_return: 27.01
+      return_se: 4.743
+      success_rate: 0.32
+      episodes: 100
+      decisions_per_second: 1302.6
+      dataset_id: habi-zoo/pointmaze/umaze-v2
+      note: CPU budget (2% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10 on
+        habi-zoo/pointmaze/umaze-v2 references
   dql-maze2d-medium:
     algo: dql
     task: maze2d-medium
@@ -239,11 +263,40 @@ checkpoints:
   hi-dql-maze2d-umaze:
     algo: hi
     task: maze2d-umaze
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/pointmaze/umaze-v2
     teacher: dql-maze2d-umaze
-    reason: not trained yet (HI habitized from the DQL teacher instead of DV); its dataset is regenerated
-      with `habi-zoo datasets generate maze2d-umaze`
+    file: hi-dql-maze2d-umaze.zip
+    sha256: cbfff78ee4e491a395b296eed06a1dc07e0d2dafaacdc6de8d43208f92c95348
+    bundled_path: zoo/hi-dql-maze2d-umaze.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 100000
+      teacher_candidates: 50
+      stored_candidates: 20
+      seed: 0
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: -0.933
+      normalized_score_se: 1.584
+      mean_return: 11.77
+      return_se: 3.245
+      success_rate: 0.17
+      episodes: 100
+      decisions_per_second: 11520.8
+      dataset_id: habi-zoo/pointmaze/umaze-v2
+      without_critic:
+        normalized_score: 2.119
+        normalized_score_se: 2.378
+        mean_return: 18.02
+        return_se: 4.87
+        success_rate: 0.21
+        episodes: 100
+        decisions_per_second: 25144.3
+        dataset_id: habi-zoo/pointmaze/umaze-v2
+      note: CPU budget, habitized from the bundled dql-maze2d-umaze; evaluated with --episodes 100 --n-envs 10
   hi-maze2d-medium:
     algo: hi
     task: maze2d-medium
@@ -257,8 +310,8 @@ checkpoints:
     status: not_trained
     dataset_id: habi-zoo/pointmaze/medium-v2
     teacher: dql-maze2d-medium
-    reason: not trained yet (HI habitized from the DQL teacher instead of DV); its dataset is regenerated
-      with `habi-zoo datasets generate maze2d-medium`
+    reason: not trained yet (HI habitized from the DQL teacher instead of DV); its dataset is regenerated with `habi-zoo datasets
+      generate maze2d-medium`
   hi-maze2d-large:
     algo: hi
     task: maze2d-large
@@ -272,8 +325,8 @@ checkpoints:
     status: not_trained
     dataset_id: habi-zoo/pointmaze/large-v2
     teacher: dql-maze2d-large
-    reason: not trained yet (HI habitized from the DQL teacher instead of DV); its dataset is regenerated
-      with `habi-zoo datasets generate maze2d-large`
+    reason: not trained yet (HI habitized from the DQL teacher instead of DV); its dataset is regenerated with `habi-zoo datasets
+      generate maze2d-large`
   hi-hopper-medium:
     algo: hi
     task: hopper-medium

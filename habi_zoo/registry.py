@@ -258,6 +258,11 @@ def bundle(
         raise RegistryError(
             f"{source} holds {algorithm or '?'} on {task or '?'}; the entry {name!r} is {entry.algo} on {entry.task}"
         )
+    if not config.get("dataset", {}).get("ref_scores"):
+        raise RegistryError(
+            f"{source} records no reference scores of its dataset, so its scores could not be normalized "
+            "where the dataset is absent; load it and save it again with the dataset on disk"
+        )
     zoo_dir = zoo_dir or resource_path("zoo")
     zoo_dir.mkdir(parents=True, exist_ok=True)
     target = zoo_dir / f"{name}.zip"

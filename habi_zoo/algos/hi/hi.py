@@ -333,15 +333,12 @@ class HI(OfflineAlgorithm):
         actions = actions.reshape(-1, *self.action_space.shape)
         return (actions[0] if single else actions), state
 
-    def sample_actions(self, obs_batch: Any, n: int) -> tuple[np.ndarray, np.ndarray]:
-        """The habit's action distribution: n decoded prior samples per state and their critic values.
-
-        Observations (B, obs_dim) flat, or a dict batch -> actions (B, n, act_dim) in action units and
-        values (B, n). These are the candidates ``predict`` chooses among, without the choice.
-        """
-        batch, _ = self.adapter.to_batch(obs_batch)
-        normalized = torch.from_numpy((batch - self.obs_normalizer.mean) / self.obs_normalizer.std).float()
-        noise = torch.randn((batch.shape[0], n, self.config.latent_dim), generator=self._generator)
+    def sample_actions(self, obs_batch: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """The habit's action distribution, shaped like a teacher's ``propose``: flat observations
+        (B, obs_dim) -> n decoded prior samples per state (B, n, act_dim) in action units and their
+        latent-critic values (B, n). These are the candidates ``predict`` chooses among."""
+        normalized = self._teacher_batch(obs_batch).cpu()
+        noise = torch.randn((normalized.shape[0], n, self.config.latent_dim), generator=self._generator)
         with torch.inference_mode():
             z, scaled = self.policy.habitual_actions(normalized, noise)
             values = self.policy.critic(z, scaled) if self.config.use_critic else torch.zeros(z.shape[:2])

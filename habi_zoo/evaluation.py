@@ -124,6 +124,8 @@ def evaluate(
         running[env_index] = (next_episode, obs)
         next_episode += 1
 
+    if hasattr(model, "warm_up"):
+        model.warm_up()  # e.g. HI's ONNX export: a second that is not a decision
     try:
         for i in range(len(envs)):
             start(i)

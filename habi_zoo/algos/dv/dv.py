@@ -203,6 +203,9 @@ class DV(OfflineAlgorithm):
         planner = self._bf16_planner
         return lambda x, t: planner(x.to(torch.bfloat16), t).float()
 
+    def warm_up(self) -> None:
+        self._inference_planner()
+
     def _sample_plans(self, obs: torch.Tensor, n: int) -> torch.Tensor:
         """Normalized obs (B, obs_dim) -> normalized plans (B, n, H, obs_dim), token 0 = obs."""
         cfg = self.config

@@ -88,6 +88,7 @@ def evaluate_models(
             result.summary(scores)
             | {"algo": model.algorithm_name, "n_candidates": getattr(model, "n_candidates", None)}
             | {"sampler": model._sampler_settings(), "seed": seed, "n_envs": n_envs, "deterministic": deterministic}
+            | {"returns": result.returns, "action_digests": result.action_digests}
         )
     return rows
 

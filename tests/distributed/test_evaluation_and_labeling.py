@@ -53,3 +53,18 @@ def test_sharded_labeling_needs_a_teacher_checkpoint(local_ray: Any) -> None:
     habit = HI("MlpPolicy", "maze2d-umaze", teacher=teacher, label_cache=None, **TINY_HI)
     with pytest.raises(ValueError, match="checkpoint path or registry name"):
         habit.label(progress=False, workers=2)
+
+
+def test_eval_command_with_ray_writes_the_same_episodes(local_ray: Any, tmp_path: Path) -> None:
+    import json
+
+    from habi_zoo.cli import evaluate as eval_cli
+
+    model = DQL("MlpPolicy", "maze2d-umaze", seed=2, **TINY, n_candidates=4).learn(20, log_interval=0)
+    model.save(tmp_path / "dql-maze2d-umaze.zip")
+    name = str(tmp_path / "dql-maze2d-umaze.zip")
+    assert eval_cli.main([name, "--episodes", "3", "--no-progress", "--json", str(tmp_path / "one.json")]) == 0
+    assert eval_cli.main([name, "--episodes", "3", "--ray", "--json", str(tmp_path / "ray.json")]) == 0
+    one, split = (json.loads((tmp_path / f).read_text())[0] for f in ("one.json", "ray.json"))
+    assert split["returns"] == one["returns"] and split["action_digests"] == one["action_digests"]
+    assert split["sampler"] == one["sampler"] == {"n_candidates": 4, "selection": "softmax", "temperature": 1.0}

@@ -2,7 +2,6 @@
 VENV      ?= .venv
 PY        := $(VENV)/bin/python
 STAMP     := $(VENV)/.installed
-DEMO_DATA ?= $(CURDIR)/.demo-datasets
 SYSTEM_PACKAGES := libegl1 libgl1-mesa-dri
 export MUJOCO_GL ?= egl
 export OMP_NUM_THREADS ?= 1
@@ -38,10 +37,11 @@ lint: install
 	$(PY) -m ruff format --check habi_zoo tests benchmarks notebooks
 	$(PY) -m mypy
 
-# For now: regenerate a small maze2d dataset (20k of the recipe's 1M steps) and summarize it.
+# The main job on the bundled checkpoints: the habit beside its diffusion teacher, same episodes.
+DEMO_EPISODES ?= 10
 demo: install
-	MINARI_DATASETS_PATH=$(DEMO_DATA) $(VENV)/bin/habi-zoo datasets generate maze2d-umaze \
-		--steps 20000 --overwrite
+	$(VENV)/bin/habi-zoo eval hi-maze2d-umaze dv-maze2d-umaze --episodes $(DEMO_EPISODES) \
+		--n-envs $(DEMO_EPISODES) --json demo-eval.json --no-progress
 
 clean:
-	rm -rf $(VENV) $(DEMO_DATA) .pytest_cache .mypy_cache .ruff_cache
+	rm -rf $(VENV) demo-eval.json .pytest_cache .mypy_cache .ruff_cache

@@ -78,12 +78,17 @@ class ResumableCheckpoint(BaseCallback):
 
     def _on_step(self) -> bool:
         if self.save_freq > 0 and self.model.num_timesteps % self.save_freq == 0:
-            self.folder.mkdir(parents=True, exist_ok=True)
-            path = self.folder / f"step_{self.model.num_timesteps}.zip"
-            self.model.save(path)
-            model: OfflineAlgorithm = self.model  # type: ignore[assignment]
-            model.save_training_state(path.with_suffix(".state.safetensors"))  # written last: marks complete
+            save_resumable(self.model, self.folder)  # type: ignore[arg-type]
         return True
+
+
+def save_resumable(model: OfflineAlgorithm, folder: Path) -> Path:
+    """``step_<k>.zip`` and its training state; the state is written last and marks it complete."""
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / f"step_{model.num_timesteps}.zip"
+    model.save(path)
+    model.save_training_state(path.with_suffix(".state.safetensors"))
+    return path
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -103,7 +108,11 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("-f", "--log-folder", type=Path, default=Path("logs"))
     parser.add_argument("--save-freq", type=int, default=1000, help="checkpoint every K steps (0: only at the end)")
     parser.add_argument("--log-interval", type=int, default=100)
-    parser.add_argument("--resume", action="store_true", help="continue the newest run of this algo and task")
+    parser.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue the newest run of this algo and task (with -n: to that many steps in all)",
+    )
     parser.add_argument(
         "--label-workers", type=int, help="HI only: label the teacher's states on this many Ray workers first"
     )
@@ -153,6 +162,11 @@ def _train(args: argparse.Namespace, argv: list[str]) -> int:
             raise FileNotFoundError(f"--resume: no run of {args.algo} on {task.name} under {args.log_folder}")
         run_dir = runs[-1]
         config = yaml.safe_load((run_dir / "config.yaml").read_text())
+        if args.n_timesteps and args.n_timesteps != config["n_timesteps"]:  # extend (or cut) the budget
+            config["n_timesteps"] = int(args.n_timesteps)
+            (run_dir / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+            with (run_dir / "command.txt").open("a") as f:
+                f.write("habi-zoo train " + shlex.join(argv) + "\n")
     else:
         raw = load_hyperparams(args.algo, task.name, cls.config_class, args.profile)
         kwargs, zoo = split_zoo_keys(raw)
@@ -207,6 +221,9 @@ def _train(args: argparse.Namespace, argv: list[str]) -> int:
             progress_bar=not args.no_progress,
         )
     final = run_dir / f"{args.algo}-{task.name}.zip"
+    last = latest_checkpoint(run_dir)
+    if last is None or last.stem != f"step_{model.num_timesteps}":
+        save_resumable(model, run_dir / "checkpoints")  # so `--resume -n MORE` continues from here
     model.save(final)
     print(f"saved {final} after {model.num_timesteps} gradient steps")
     return 0

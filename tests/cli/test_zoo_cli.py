@@ -146,6 +146,13 @@ def test_killed_run_resumes_from_its_last_checkpoint(umaze_small: str, tmp_path:
     assert resumed.returncode == 0, resumed.stderr
     assert f"from step {last_step}" in resumed.stdout
     assert DQL.load(tmp_path / "logs" / "dql" / "maze2d-umaze_1" / "dql-maze2d-umaze.zip").num_timesteps == 1500
+    # a finished run's budget extended: it continues from 1500 to 1600 steps, not from zero
+    extended = run(
+        tmp_path, "train", "--algo", "dql", "--env", "maze2d-umaze", "--resume", "-n", "1600", "--no-progress"
+    )
+    assert extended.returncode == 0, extended.stderr
+    assert "from step 1500" in extended.stdout
+    assert DQL.load(tmp_path / "logs" / "dql" / "maze2d-umaze_1" / "dql-maze2d-umaze.zip").num_timesteps == 1600
 
 
 @pytest.mark.parametrize(

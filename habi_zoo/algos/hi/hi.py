@@ -331,11 +331,14 @@ class HI(OfflineAlgorithm):
                 scaled = self._predict_normalized(torch.from_numpy(normalized), deterministic)
             actions = self.unscale_action(scaled.numpy())
             np.clip(actions, self._act_low, self._act_high, out=actions)
-        actions = actions.reshape(-1, *self.action_space.shape)
+        if len(self.action_space.shape) > 1:
+            actions = actions.reshape(-1, *self.action_space.shape)
         return (actions[0] if single else actions), state
 
     def warm_up(self) -> None:
-        self.onnx_habit()
+        """Export the one-observation ONNX graph and build the batch kernel now, not on the first decision."""
+        zeros = np.zeros((1, self.obs_dim), np.float32)
+        self.onnx_habit()(zeros, np.zeros((1, self.n_candidates, self.config.latent_dim), np.float32))
         self.kernel()
 
     def sample_actions(self, obs_batch: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:

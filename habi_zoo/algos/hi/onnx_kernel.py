@@ -2,9 +2,9 @@
 
 Measured on this CPU for one observation (kitchen shape, latent 256, N=5, one thread):
 ONNX Runtime 108 us, NumPy 163 us, lean PyTorch ops 170 us; for a batch of 100 the lean PyTorch
-kernel wins (3.2 ms against 4.7 ms). The graph is exported from :func:`reference_decide`, so it
-computes exactly what the PyTorch model does (a test keeps them equal to 1e-5). Exporting takes
-about a second and is redone only when the weights change.
+kernel wins (3.2 ms against 4.7 ms). The graph is traced from the training modules themselves, as
+:func:`~habi_zoo.algos.hi.inference.reference_decide` uses them, so it computes what the PyTorch
+model does (a test keeps them equal to 1e-5). It is exported again only when the weights change.
 """
 
 from __future__ import annotations
@@ -18,14 +18,17 @@ import onnxruntime as ort
 import torch
 from torch import nn
 
-from habi_zoo.algos.hi.inference import reference_decide
 from habi_zoo.algos.hi.policies import HIPolicy
 
 Scaling = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 
 
 class _DecisionGraph(nn.Module):
-    """Raw observations -> normalize -> decide -> action units, so one ``run()`` is the whole decision."""
+    """Raw observations -> normalize -> decide -> action units, so one ``run()`` is the whole decision.
+
+    The same modules as :func:`reference_decide`, with the N samples flattened to (B * N, latent)
+    before the decoder and critic so that ONNX Runtime fuses every MatMul + Add into one Gemm.
+    """
 
     def __init__(self, policy: HIPolicy, use_critic: bool, scaling: Scaling) -> None:
         super().__init__()
@@ -35,7 +38,15 @@ class _DecisionGraph(nn.Module):
         )  # plain tensors: traced as constants of the graph
 
     def forward(self, obs: torch.Tensor, noise: torch.Tensor) -> torch.Tensor:
-        scaled = reference_decide(self.policy, (obs - self.obs_mean) / self.obs_std, noise, self.use_critic)
+        batch, n, latent = noise.shape
+        mu, sigma = self.policy.prior((obs - self.obs_mean) / self.obs_std)
+        z = (mu[:, None, :] + sigma[:, None, :] * noise).reshape(batch * n, latent)
+        candidates = self.policy.decoder(z).clamp(-1.0, 1.0)
+        if self.use_critic and n > 1:
+            best = self.policy.critic(z, candidates).reshape(batch, n).argmax(dim=1)
+            scaled = candidates.reshape(batch, n, -1)[torch.arange(batch), best]
+        else:
+            scaled = candidates.reshape(batch, n, -1)[:, 0]
         actions = self.act_low + 0.5 * (scaled + 1.0) * (self.act_high - self.act_low)
         return torch.minimum(torch.maximum(actions, self.act_low), self.act_high)
 
@@ -43,43 +54,56 @@ class _DecisionGraph(nn.Module):
 class OnnxHabit:
     """Raw flat obs (B, obs_dim) float32 and noise (B, N, latent) float32 -> actions in action units (B, act_dim).
 
-    ``scaling`` = (obs mean, obs std, action low, action high), each a 1-d array.
+    ``scaling`` = (obs mean, obs std, action low, action high), each a 1-d array. One graph per
+    (B, N), exported on first use (about 0.5 s): with static shapes ONNX Runtime folds every
+    shape computation away, 48 nodes instead of 63 and about 8 us less per decision than one
+    graph with dynamic axes.
     """
 
     def __init__(self, policy: HIPolicy, use_critic: bool, obs_dim: int, latent_dim: int, scaling: Scaling) -> None:
-        graph = _DecisionGraph(copy.deepcopy(policy).cpu(), use_critic, scaling).eval()
-        example = (torch.zeros(1, obs_dim), torch.zeros(1, 2, latent_dim))
+        self.graph = _DecisionGraph(copy.deepcopy(policy).cpu(), use_critic, scaling).eval()
+        self.obs_dim, self.latent_dim = obs_dim, latent_dim
+        self.act_dim = int(np.asarray(scaling[2]).shape[0])
+        self._bound: dict[tuple[int, int], tuple[ort.InferenceSession, ort.IOBinding, np.ndarray]] = {}
+
+    def _session(self, batch: int, n: int) -> ort.InferenceSession:
         buffer = io.BytesIO()
+        example = (torch.zeros(batch, self.obs_dim), torch.zeros(batch, n, self.latent_dim))
         with warnings.catch_warnings(), torch.no_grad():
             warnings.simplefilter("ignore")  # tracer notes about shape-dependent branches
             torch.onnx.export(
-                graph.cpu(),
+                self.graph,
                 example,
                 buffer,  # type: ignore[arg-type]
                 input_names=["obs", "noise"],
                 output_names=["action"],
                 opset_version=18,
                 dynamo=False,
-                dynamic_axes={"obs": {0: "batch"}, "noise": {0: "batch", 1: "n"}, "action": {0: "batch"}},
             )
         options = ort.SessionOptions()
         options.intra_op_num_threads = max(torch.get_num_threads(), 1)
         options.inter_op_num_threads = 1
         options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
-        self.session = ort.InferenceSession(buffer.getvalue(), options, providers=["CPUExecutionProvider"])
-        self.act_dim = int(np.asarray(scaling[2]).shape[0])
-        self._bound: dict[int, tuple[ort.IOBinding, np.ndarray]] = {}
+        return ort.InferenceSession(buffer.getvalue(), options, providers=["CPUExecutionProvider"])
 
     def __call__(self, obs: np.ndarray, noise: np.ndarray) -> np.ndarray:
-        # An IO binding per batch size, its output written into a preallocated array: about 8 us
-        # less per call than session.run, which allocates and converts the output every time.
-        batch = obs.shape[0]
-        if batch not in self._bound:
-            binding, out = self.session.io_binding(), np.empty((batch, self.act_dim), np.float32)
+        # An IO binding per shape, its output written into a preallocated array: about 8 us less
+        # per call than session.run, which allocates and converts the output every time.
+        shape = (obs.shape[0], noise.shape[1])
+        if shape not in self._bound:
+            session = self._session(*shape)
+            binding, out = session.io_binding(), np.empty((shape[0], self.act_dim), np.float32)
             binding.bind_output("action", "cpu", 0, np.float32, list(out.shape), out.ctypes.data)
-            self._bound[batch] = (binding, out)
-        binding, out = self._bound[batch]
-        binding.bind_cpu_input("obs", np.ascontiguousarray(obs, np.float32))
-        binding.bind_cpu_input("noise", np.ascontiguousarray(noise, np.float32))
-        self.session.run_with_iobinding(binding)
+            self._bound[shape] = (session, binding, out)
+        session, binding, out = self._bound[shape]
+        binding.bind_cpu_input("obs", _as_input(obs))
+        binding.bind_cpu_input("noise", _as_input(noise))
+        session.run_with_iobinding(binding)
         return out.copy()
+
+
+def _as_input(array: np.ndarray) -> np.ndarray:
+    # attribute checks first: inside the decision loop every NumPy call costs a few microseconds
+    if array.dtype == np.float32 and array.flags.c_contiguous:
+        return array
+    return np.ascontiguousarray(array, np.float32)

@@ -106,7 +106,6 @@ def test_numpy_kernel_equals_the_torch_model() -> None:
     as_dict = {"observation": many[:, :3], "desired_goal": many[:, 3:]}
     big, _ = habit.predict(as_dict, deterministic=True)
     noise_all = habit._batch_noise(40, deterministic=True).numpy()
-    (many - habit.obs_normalizer.mean) / habit.obs_normalizer.std
     onnx = habit.onnx_habit()  # with the model's own normalization and action bounds inside
     small = np.concatenate([onnx(many[i : i + 4], noise_all[i : i + 4]) for i in range(0, 40, 4)])
     np.testing.assert_allclose(big, small, atol=1e-5)

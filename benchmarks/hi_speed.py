@@ -4,8 +4,8 @@
 
 Paper-size networks with untrained weights (speed does not depend on them), on random data of
 each task's shape. Every figure is a full public ``predict()`` call: validation, normalization,
-sampling, selection, clipping. HI: latent 256, hidden 256, N=5; DQL: 3x256, N=50, 5 steps;
-DV: H=32, N=50, 20 DDIM steps, bfloat16 planner copy.
+sampling, selection, clipping. HI: latent 256, hidden 256, N=5 (batches also with the opt-in
+bfloat16 kernel); DQL: 3x256, N=50, 5 steps; DV: H=32, N=50, 20 DDIM steps, bfloat16 planner copy.
 """
 
 from __future__ import annotations
@@ -57,6 +57,9 @@ def main() -> None:
             f"| {1 / hi_batch:,.0f} | 1x |",
             flush=True,
         )
+        hi.batch_precision = "bfloat16"
+        hi_bf16 = per_call(lambda: hi.predict(batch), 100) / 100  # noqa: B023
+        print(f"| {name} ({obs_dim}->{act_dim}) | HI, N=5, batch_precision=bfloat16 | - | - | {1 / hi_bf16:,.0f} | - |")
         teachers: list[tuple[str, object, int]] = [("DQL, N=50", DQL("MlpPolicy", data, seed=0), 100)]
         if not args.no_dv:
             teachers.append(("DV, N=50, H=32", DV("MlpPolicy", data, seed=0), 3))

@@ -39,6 +39,7 @@ from habi_zoo.common.base_class import OfflineAlgorithm
 # habi_zoo/algos/hi/onnx_kernel.py, benchmarks/hi_speed.py).
 ONNX_MAX_BATCH = 8
 NOISE_BLOCK = 256
+BATCH_PRECISIONS = {"float32": torch.float32, "bfloat16": torch.bfloat16}
 
 
 def load_teacher(teacher: Any, device: torch.device | str = "auto") -> Any:
@@ -116,7 +117,8 @@ class HI(OfflineAlgorithm):
         self.beta_optimizer = torch.optim.Adam([nets.log_beta], lr=cfg.beta_learning_rate)
         self.n_candidates = cfg.n_candidates
         self._kernel: HabitKernel | None = None
-        self._kernel_step = -1
+        self._kernel_key: tuple[int, str] = (-1, "")
+        self._batch_precision = "float32"
         self._onnx: OnnxHabit | None = None
         self._onnx_key: tuple[int, bool] = (-1, True)
         self._noise_rng = torch.Generator().manual_seed(self._base_seed)
@@ -299,10 +301,26 @@ class HI(OfflineAlgorithm):
             self._fixed_noise.clear()
             self._noise_block = np.empty((0, 0, 0), np.float32)
 
+    @property
+    def batch_precision(self) -> str:
+        """ "float32" (default: batches decide exactly as the PyTorch model) or "bfloat16" (faster
+        batches on CPUs with AMX; near-tied candidates may be chosen differently). Single
+        observations always decide in float32 through ONNX Runtime."""
+        return self._batch_precision
+
+    @batch_precision.setter
+    def batch_precision(self, value: str) -> None:
+        if value not in BATCH_PRECISIONS:
+            raise ValueError(f"batch_precision must be one of {', '.join(BATCH_PRECISIONS)}, got {value!r}")
+        self._batch_precision = value
+
     def kernel(self) -> HabitKernel:
-        """The decision kernel, rebuilt when the weights have changed (after training or loading)."""
-        if self._kernel is None or self._kernel_step != self.num_timesteps:
-            self._kernel, self._kernel_step = HabitKernel(self.policy), self.num_timesteps
+        """The batch decision kernel, rebuilt when the weights (after training or loading) or
+        ``batch_precision`` have changed."""
+        key = (self.num_timesteps, self.batch_precision)
+        if self._kernel is None or self._kernel_key != key:
+            self._kernel = HabitKernel(self.policy, BATCH_PRECISIONS[self.batch_precision])
+            self._kernel_key = key
         return self._kernel
 
     def onnx_habit(self) -> OnnxHabit:
@@ -321,7 +339,7 @@ class HI(OfflineAlgorithm):
     def predict(
         self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
     ) -> tuple[np.ndarray, Any]:
-        """As :meth:`OfflineAlgorithm.predict`; small batches run the NumPy kernel, large ones PyTorch."""
+        """As :meth:`OfflineAlgorithm.predict`; up to ONNX_MAX_BATCH observations decide in ONNX Runtime."""
         batch, single = self.adapter.to_batch(observation)
         if batch.shape[0] <= ONNX_MAX_BATCH:  # normalization, unscaling and clipping happen inside the graph
             actions = self.onnx_habit()(batch, self._noise(batch.shape[0], deterministic))
@@ -353,4 +371,4 @@ class HI(OfflineAlgorithm):
         return self.unscale_action(scaled.numpy()), values.numpy()
 
     def _sampler_settings(self) -> dict[str, Any]:
-        return {"n_candidates": self.n_candidates}
+        return {"n_candidates": self.n_candidates, "batch_precision": self.batch_precision}

@@ -28,9 +28,15 @@ def _t(x: torch.Tensor) -> torch.Tensor:
 
 
 class HabitKernel:
-    """A snapshot of an HIPolicy's weights that decides with lean PyTorch ops."""
+    """A snapshot of an HIPolicy's weights that decides with lean PyTorch ops.
 
-    def __init__(self, policy: HIPolicy) -> None:
+    ``dtype=torch.bfloat16`` keeps the weights and activations in bfloat16: on CPUs with AMX a
+    batch of 100 decides in 2.2 ms instead of 3.1 ms here, but the critic's argmax then picks a
+    different candidate for a few percent of states (near-ties), so it is opt-in.
+    """
+
+    def __init__(self, policy: HIPolicy, dtype: torch.dtype = torch.float32) -> None:
+        self.dtype = dtype
         prior = _linears(policy.prior.net)
         if len(prior) != 3:
             raise ValueError("the kernel expects a 3-layer prior MLP")
@@ -52,12 +58,17 @@ class HabitKernel:
             w[f"c{i + 1}_w"], w[f"c{i + 1}_b"] = _t(crit[i].weight).T.contiguous(), _t(crit[i].bias)
             w[f"ln{i}_w"], w[f"ln{i}_b"], self.ln_eps = _t(norms[i - 1].weight), _t(norms[i - 1].bias), norms[i - 1].eps
         w["c4_w"], w["c4_b"] = _t(crit[3].weight).T.contiguous(), _t(crit[3].bias)
-        self.torch_weights = {k: v.contiguous() for k, v in w.items()}
+        self.torch_weights = {k: v.to(dtype).contiguous() for k, v in w.items()}
 
     # ---- PyTorch ----------------------------------------------------------------------------
 
     def decide_torch(self, obs: torch.Tensor, noise: torch.Tensor, use_critic: bool) -> torch.Tensor:
-        """The same decision with torch ops (faster for large batches)."""
+        """obs (B, obs_dim) normalized, noise (B, N, latent) -> actions in [-1, 1] (B, act_dim) float32."""
+        if self.dtype != torch.float32:
+            return self._decide(obs.to(self.dtype), noise.to(self.dtype), use_critic).float()
+        return self._decide(obs, noise, use_critic)
+
+    def _decide(self, obs: torch.Tensor, noise: torch.Tensor, use_critic: bool) -> torch.Tensor:
         w, h = self.torch_weights, self.hidden
         b, n, latent = noise.shape
         x = _t_mish(torch.addmm(w["p1_b"], obs, w["p1_w"]))

@@ -111,6 +111,25 @@ def test_numpy_kernel_equals_the_torch_model() -> None:
     np.testing.assert_allclose(big, small, atol=1e-5)
 
 
+def test_bfloat16_batches_are_opt_in_close_and_saved(bandit_teacher: DQL, tmp_path: Path) -> None:
+    habit = HI("MlpPolicy", bandit_dataset(), teacher=bandit_teacher, seed=0, **TINY_HI)
+    habit.learn(300)
+    obs = np.random.default_rng(0).uniform(-1, 1, size=(64, 1)).astype(np.float32)
+    exact, _ = habit.predict(obs, deterministic=True)
+    single, _ = habit.predict(obs[0], deterministic=True)
+    habit.batch_precision = "bfloat16"
+    fast, _ = habit.predict(obs, deterministic=True)
+    assert fast.dtype == np.float32 and fast.shape == exact.shape
+    # the same noise: the decisions differ by bfloat16 rounding, or where the critic's near-ties flip
+    assert np.median(np.abs(fast - exact)) < 0.02
+    np.testing.assert_array_equal(habit.predict(obs[0], deterministic=True)[0], single)  # ONNX stays float32
+    habit.save(tmp_path / "hi.zip")
+    assert HI.load(tmp_path / "hi.zip").batch_precision == "bfloat16"
+    assert HI.load(tmp_path / "hi.zip", batch_precision="float32").batch_precision == "float32"
+    with pytest.raises(ValueError, match="batch_precision must be one of float32, bfloat16, got 'float16'"):
+        HI.load(tmp_path / "hi.zip", batch_precision="float16")
+
+
 class CountingTeacher:
     """A teacher that is not a habi-zoo model: best action = -state, values prefer it."""
 

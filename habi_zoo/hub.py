@@ -84,7 +84,10 @@ def upload(
     api.upload_file(
         path_or_fileobj=str(path), path_in_repo=filename, repo_id=repo_id, commit_message=f"Upload {filename}"
     )
-    provisional = Entry(**{**entry.__dict__, "file": filename, "sha256": digest})
+    # Another file than the registered one: its bundled copy, budget and results describe the old file.
+    same_file = entry.sha256 == digest
+    kept = {} if same_file else {"bundled_path": None, "budget": None, "results": None}
+    provisional = Entry(**{**entry.__dict__, **kept, "file": filename, "sha256": digest})
     with tempfile.TemporaryDirectory() as tmp:
         card = Path(tmp) / "README.md"
         card.write_text(model_card(name, provisional))
@@ -95,16 +98,9 @@ def upload(
             commit_message=f"Model card for {name}",
         )
     revision = commit.oid
-    status = "bundled" if entry.status == "bundled" else "hub"
-    updated = Entry(
-        **{
-            **provisional.__dict__,
-            "repo_id": repo_id,
-            "revision": revision,
-            "status": status,
-            "reason": None if status != "not_trained" else entry.reason,
-        }
-    )
+    status = "bundled" if entry.status == "bundled" and same_file else "hub"
+    fields = {"repo_id": repo_id, "revision": revision, "status": status, "reason": None}
+    updated = Entry(**{**provisional.__dict__, **fields})
     entries[name] = updated
     save_registry(entries)
     return updated

@@ -79,7 +79,9 @@ def test_shipped_registry_has_every_algo_and_task() -> None:
 def test_upload_then_load_by_name_from_an_empty_cache(uploaded: tuple[DQL, Path], hub: FakeHub) -> None:
     model, file = uploaded
     entry = load_registry()[NAME]
+    # a new file for a bundled name: the registry now points at the hub, not at the stale bundled copy
     assert entry.status == "hub" and entry.repo_id == REPO and len(entry.revision or "") == 40
+    assert entry.bundled_path is None and entry.results is None and entry.budget is None
     assert entry.sha256 == sha256_file(file) and entry.file == f"{NAME}.zip"
     _, files = hub.repos[REPO].commits[-1]
     card = files["README.md"].decode()
@@ -92,6 +94,17 @@ def test_upload_then_load_by_name_from_an_empty_cache(uploaded: tuple[DQL, Path]
     # a newer commit on the hub does not change what the pinned name loads
     hub.repos[REPO].commits.append(("f" * 40, {f"{NAME}.zip": b"not a checkpoint"}))
     assert resolve(NAME) == resolve(NAME) and sha256_file(resolve(NAME)) == entry.sha256
+
+
+def test_uploading_the_bundled_file_keeps_it_bundled(hub: FakeHub) -> None:
+    from habi_zoo.hub import upload
+
+    before = load_registry()[NAME]
+    assert before.status == "bundled" and before.results
+    after = upload(NAME, REPO)  # no --file: the registered (bundled) file itself
+    assert after.status == "bundled" and after.bundled_path == before.bundled_path
+    assert after.sha256 == before.sha256 and after.results == before.results and after.repo_id == REPO
+    assert load_registry()[NAME].revision == after.revision
 
 
 def test_tampered_file_is_refused_and_not_kept(uploaded: tuple[DQL, Path], hub: FakeHub) -> None:

@@ -303,9 +303,9 @@ class HI(OfflineAlgorithm):
 
     @property
     def batch_precision(self) -> str:
-        """ "float32" (default: batches decide exactly as the PyTorch model) or "bfloat16" (faster
-        batches on CPUs with AMX; near-tied candidates may be chosen differently). Single
-        observations always decide in float32 through ONNX Runtime."""
+        """Precision of batches above ONNX_MAX_BATCH: "float32" (default, decides exactly as the
+        PyTorch model) or "bfloat16" (faster on CPUs with AMX; near-tied candidates may be chosen
+        differently). Single observations always decide in float32 through ONNX Runtime."""
         return self._batch_precision
 
     @batch_precision.setter

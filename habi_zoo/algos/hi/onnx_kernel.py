@@ -64,7 +64,7 @@ class OnnxHabit:
         self.graph = _DecisionGraph(copy.deepcopy(policy).cpu(), use_critic, scaling).eval()
         self.obs_dim, self.latent_dim = obs_dim, latent_dim
         self.act_dim = int(np.asarray(scaling[2]).shape[0])
-        self._bound: dict[tuple[int, int], tuple[ort.InferenceSession, ort.IOBinding, np.ndarray]] = {}
+        self._bound: dict[tuple[int, int], _BoundGraph] = {}
 
     def _session(self, batch: int, n: int) -> ort.InferenceSession:
         buffer = io.BytesIO()
@@ -87,23 +87,30 @@ class OnnxHabit:
         return ort.InferenceSession(buffer.getvalue(), options, providers=["CPUExecutionProvider"])
 
     def __call__(self, obs: np.ndarray, noise: np.ndarray) -> np.ndarray:
-        # An IO binding per shape, its output written into a preallocated array: about 8 us less
-        # per call than session.run, which allocates and converts the output every time.
+        # Per shape, inputs and output bound once to preallocated arrays: copying into them costs
+        # about 5 us less per decision than binding fresh arrays, and 8 us less than session.run.
         shape = (obs.shape[0], noise.shape[1])
         if shape not in self._bound:
-            session = self._session(*shape)
-            binding, out = session.io_binding(), np.empty((shape[0], self.act_dim), np.float32)
-            binding.bind_output("action", "cpu", 0, np.float32, list(out.shape), out.ctypes.data)
-            self._bound[shape] = (session, binding, out)
-        session, binding, out = self._bound[shape]
-        binding.bind_cpu_input("obs", _as_input(obs))
-        binding.bind_cpu_input("noise", _as_input(noise))
-        session.run_with_iobinding(binding)
-        return out.copy()
+            batch, n = shape
+            session = self._session(batch, n)
+            self._bound[shape] = _BoundGraph(session, (batch, self.obs_dim), (batch, n, self.latent_dim), self.act_dim)
+        graph = self._bound[shape]
+        graph.obs[...] = obs
+        graph.noise[...] = noise
+        graph.session.run_with_iobinding(graph.binding)
+        return graph.action.copy()
 
 
-def _as_input(array: np.ndarray) -> np.ndarray:
-    # attribute checks first: inside the decision loop every NumPy call costs a few microseconds
-    if array.dtype == np.float32 and array.flags.c_contiguous:
-        return array
-    return np.ascontiguousarray(array, np.float32)
+class _BoundGraph:
+    """A session for one (B, N) and the float32 arrays its inputs and output are bound to."""
+
+    def __init__(
+        self, session: ort.InferenceSession, obs_shape: tuple[int, ...], noise_shape: tuple[int, ...], act_dim: int
+    ) -> None:
+        self.session, self.binding = session, session.io_binding()
+        self.obs = np.zeros(obs_shape, np.float32)
+        self.noise = np.zeros(noise_shape, np.float32)
+        self.action = np.zeros((obs_shape[0], act_dim), np.float32)
+        for name, array in (("obs", self.obs), ("noise", self.noise)):
+            self.binding.bind_input(name, "cpu", 0, np.float32, list(array.shape), array.ctypes.data)
+        self.binding.bind_output("action", "cpu", 0, np.float32, list(self.action.shape), self.action.ctypes.data)

@@ -142,9 +142,40 @@ checkpoints:
   dv-maze2d-umaze:
     algo: dv
     task: maze2d-umaze
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/pointmaze/umaze-v2
-    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-umaze`
+    file: dv-maze2d-umaze.zip
+    sha256: 6c987ff6e79a22bdbb2682b9c56691dc3563bd27bbd6e8c850d9ffb113095e74
+    bundled_path: zoo/dv-maze2d-umaze.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      d_model: 128
+      depth: 2
+      batch_size: 64
+      ema_decay: 0.999
+      seed: 0
+      train_wall_time_s: 3089
+      eval_candidates: 10
+      eval_sampling_steps: 10
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 58.191
+      normalized_score_se: 5.113
+      mean_return: 132.86
+      return_se: 10.473
+      success_rate: 0.7
+      episodes: 100
+      decisions_per_second: 53.8
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 10
+        sampling_steps: 10
+      dataset_id: habi-zoo/pointmaze/umaze-v2
+      note: 'CPU budget (2% of the paper''s steps); sampler saved with 10 candidates and 10 DDIM steps (paper: 50 and 20);
+        evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/umaze-v2 references'
   dv-maze2d-medium:
     algo: dv
     task: maze2d-medium

@@ -287,10 +287,55 @@ checkpoints:
   hi-maze2d-umaze:
     algo: hi
     task: maze2d-umaze
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/pointmaze/umaze-v2
     teacher: dv-maze2d-umaze
-    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-umaze`
+    file: hi-maze2d-umaze.zip
+    sha256: 1ab2eaf3967f66d37294a4fd7b1783bd79b686fff54f2c48b1cc4478e51b2804
+    bundled_path: zoo/hi-maze2d-umaze.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 20000
+      teacher_candidates: 20
+      stored_candidates: 20
+      latent_dim: 256
+      hidden_size: 256
+      seed: 0
+      train_wall_time_s: 415
+      labeling_wall_time_s: about 1650 (DV teacher, 10 DDIM steps)
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 75.973
+      normalized_score_se: 4.475
+      mean_return: 169.28
+      return_se: 9.166
+      success_rate: 0.98
+      episodes: 100
+      decisions_per_second: 13310.5
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/pointmaze/umaze-v2
+      without_critic:
+        normalized_score: 32.66
+        normalized_score_se: 4.59
+        mean_return: 80.57
+        return_se: 9.402
+        success_rate: 0.59
+        episodes: 100
+        decisions_per_second: 29064.8
+        seed: 0
+        n_envs: 10
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/pointmaze/umaze-v2
+      note: CPU budget, habitized from the bundled dv-maze2d-umaze (20,000 labeled states, 20 teacher candidates each); evaluated
+        with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/umaze-v2 references
   hi-dql-maze2d-umaze:
     algo: hi
     task: maze2d-umaze

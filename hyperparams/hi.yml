@@ -5,9 +5,9 @@
 # 1M steps; 50 teacher candidates per state, of which 20 (maze2d, kitchen), 10 (locomotion) or
 # 1 (antmaze) are kept for the critic; 5 prior samples per decision.
 # CPU profile: 20k steps, and beta's learning rate raised to 0.02 - at 3e-4 log beta moves only
-# about 6 in 20k steps, so the KL would not reach its target within the budget. Labeling with the
-# CPU-profile DV teacher took 21 s for 100 maze2d states (50 plans each) here, so DV-taught tasks
-# label a recorded random subset of 2,000 states (about 7 minutes).
+# about 6 in 20k steps, so the KL would not reach its target within the budget. DV-taught tasks
+# label a recorded random subset of 20,000 states with 20 teacher plans each: about 27 minutes
+# with the bundled dv-maze2d-umaze (10 DDIM steps), the recipe of the bundled hi-maze2d-umaze.
 
 default:
   n_timesteps: 1000000
@@ -29,7 +29,7 @@ default:
 maze2d-umaze: &dv_taught
   teacher_algo: dv
   label_stored: 20
-  cpu: {n_timesteps: 20000, beta_learning_rate: 0.02, max_states: 2000}
+  cpu: {n_timesteps: 20000, beta_learning_rate: 0.02, max_states: 20000, label_candidates: 20}
 maze2d-medium: *dv_taught
 maze2d-large: *dv_taught
 kitchen-complete: *dv_taught

@@ -1,8 +1,8 @@
 """HI's single-observation decision kernel: the decision graph exported to ONNX Runtime.
 
-Measured on this CPU for one observation (kitchen shape, latent 256, N=5, one thread):
-ONNX Runtime 108 us, NumPy 163 us, lean PyTorch ops 170 us; for a batch of 100 the lean PyTorch
-kernel wins (3.2 ms against 4.7 ms). The graph is traced from the training modules themselves, as
+Measured on this CPU for one observation (latent 256, N=5, one thread): ONNX Runtime 96-104 us,
+NumPy 149-163 us, lean PyTorch ops 170 us; for a batch of 100 the lean PyTorch kernel wins (3.1 ms
+against 4.5 ms). The graph is traced from the training modules themselves, as
 :func:`~habi_zoo.algos.hi.inference.reference_decide` uses them, so it computes what the PyTorch
 model does (a test keeps them equal to 1e-5). It is exported again only when the weights change.
 """
@@ -71,8 +71,9 @@ class OnnxHabit:
 
     ``scaling`` = (obs mean, obs std, action low, action high), each a 1-d array. One graph per
     (B, N), exported on first use (about 0.5 s): with static shapes ONNX Runtime folds every
-    shape computation away, 48 nodes instead of 63 and about 8 us less per decision than one
-    graph with dynamic axes.
+    shape computation away (48 nodes instead of 63, about 8 us less per decision than one graph
+    with dynamic axes; 44 with the folds of ``_DecisionGraph``). The bound arrays are reused, so
+    one instance must not decide from several threads at once.
     """
 
     def __init__(self, policy: HIPolicy, use_critic: bool, obs_dim: int, latent_dim: int, scaling: Scaling) -> None:

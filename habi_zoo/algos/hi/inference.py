@@ -100,9 +100,12 @@ def _t_mish(x: torch.Tensor) -> torch.Tensor:
 
 
 def reference_decide(policy: HIPolicy, obs: torch.Tensor, noise: torch.Tensor, use_critic: bool) -> torch.Tensor:
-    """The decision written with the training modules themselves (the kernels' specification)."""
-    z, actions = policy.habitual_actions(obs, noise)
-    if not use_critic or noise.shape[1] == 1:
-        return actions[:, 0]
-    q = policy.critic(z, actions)
-    return actions[torch.arange(obs.shape[0]), q.argmax(dim=1)]
+    """The decision written with the training modules themselves (the kernels' specification):
+    normalized obs (B, obs_dim), noise (B, N, latent) -> actions in [-1, 1] (B, act_dim)."""
+    z, candidates = policy.habitual_candidates(obs, noise)
+    batch, n = noise.shape[:2]
+    per_state = candidates.reshape(batch, n, -1)
+    if not use_critic or n == 1:
+        return per_state[:, 0]
+    best = policy.critic(z, candidates).reshape(batch, n).argmax(dim=1)
+    return per_state[torch.arange(batch), best]

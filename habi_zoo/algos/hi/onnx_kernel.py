@@ -18,6 +18,7 @@ import onnxruntime as ort
 import torch
 from torch import nn
 
+from habi_zoo.algos.hi.inference import reference_decide
 from habi_zoo.algos.hi.policies import HIPolicy
 
 Scaling = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
@@ -26,10 +27,10 @@ Scaling = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 class _DecisionGraph(nn.Module):
     """Raw observations -> decide -> action units, so one ``run()`` is the whole decision.
 
-    The same modules as :func:`reference_decide`, with the N samples flattened to (B * N, latent)
-    before the decoder and critic so that ONNX Runtime fuses every MatMul + Add into one Gemm. The
-    observation normalization is folded into the prior's first layer and the action unscaling is
-    one multiply-add: four graph nodes fewer, about 5 us per decision (outputs within 1e-6).
+    :func:`reference_decide` itself, which works on the N samples flattened to (B * N, latent), so
+    ONNX Runtime fuses every MatMul + Add into one Gemm. The observation normalization is folded
+    into the prior's first layer and the action unscaling is one multiply-add: four graph nodes
+    fewer, about 5 us per decision (outputs within 1e-6).
     ``policy`` must be a copy: its first prior layer is rewritten.
     """
 
@@ -53,15 +54,7 @@ class _DecisionGraph(nn.Module):
         )
 
     def forward(self, obs: torch.Tensor, noise: torch.Tensor) -> torch.Tensor:
-        batch, n, latent = noise.shape
-        mu, sigma = self.policy.prior(obs)
-        z = (mu[:, None, :] + sigma[:, None, :] * noise).reshape(batch * n, latent)
-        candidates = self.policy.decoder(z).clamp(-1.0, 1.0)
-        if self.use_critic and n > 1:
-            best = self.policy.critic(z, candidates).reshape(batch, n).argmax(dim=1)
-            scaled = candidates.reshape(batch, n, -1)[torch.arange(batch), best]
-        else:
-            scaled = candidates.reshape(batch, n, -1)[:, 0]
+        scaled = reference_decide(self.policy, obs, noise, self.use_critic)  # obs normalized by the folded layer
         actions = scaled * self.act_half_range + self.act_mid
         return torch.minimum(torch.maximum(actions, self.act_low), self.act_high)
 

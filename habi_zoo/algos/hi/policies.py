@@ -63,8 +63,16 @@ class HIPolicy(nn.Module):
         self.critic = LatentCritic(latent, act_dim, hidden)
         self.log_beta = nn.Parameter(torch.tensor(float(torch.log(torch.tensor(beta_init)))))
 
+    def habitual_candidates(self, obs: torch.Tensor, noise: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """obs (B, obs_dim), noise (B, N, latent) -> decoded prior samples, flat: z (B * N, latent),
+        actions (B * N, act) in [-1, 1]. Flat so that each Linear is one GEMM (one ONNX Gemm)."""
+        mu, sigma = self.prior(obs)
+        batch, n, latent = noise.shape
+        z = (mu[:, None, :] + sigma[:, None, :] * noise).reshape(batch * n, latent)
+        return z, self.decoder(z).clamp(-1.0, 1.0)
+
     def habitual_actions(self, obs: torch.Tensor, noise: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """obs (B, obs_dim), noise (B, N, latent) -> decoded prior samples: z (B, N, latent), actions (B, N, act)."""
-        mu, sigma = self.prior(obs)
-        z = mu[:, None, :] + sigma[:, None, :] * noise
-        return z, self.decoder(z).clamp(-1.0, 1.0)
+        z, actions = self.habitual_candidates(obs, noise)
+        batch, n = noise.shape[:2]
+        return z.reshape(batch, n, -1), actions.reshape(batch, n, -1)

@@ -31,8 +31,8 @@ class ObservationAdapter:
         else:
             self._leaf_shapes = [tuple(subspace(observation_space, k).shape) for k in self.obs_keys]
             self.obs_dim = sum(int(np.prod(s)) for s in self._leaf_shapes)
-            # flat keys and 1-d leaves: a single observation can take the short path
-            self._short_path = all("/" not in k for k in self.obs_keys) and all(len(s) == 1 for s in self._leaf_shapes)
+            self._flat_keys = all("/" not in key for key in self.obs_keys)
+            self._flat_leaves = all(len(shape) == 1 for shape in self._leaf_shapes)
 
     def to_batch(self, observation: Any) -> tuple[np.ndarray, bool]:
         """(batch (B, obs_dim) float32, whether a single observation was given)."""
@@ -41,7 +41,7 @@ class ObservationAdapter:
         if self.obs_keys is None:
             batch, single = self._box(observation)
         else:
-            batch, single = self._single_dict(observation) or self._dict(observation)
+            batch, single = self._dict(observation)
         # One float64 sum instead of isfinite().all(): NaN and inf propagate, and float32 values
         # cannot overflow a float64 sum. Inside a decision loop this saves a few microseconds.
         if not math.isfinite(batch.sum(dtype=np.float64)):
@@ -62,32 +62,26 @@ class ObservationAdapter:
             f"got shape {obs.shape}"
         )
 
-    def _single_dict(self, observation: Any) -> tuple[np.ndarray, bool] | None:
-        """The common case, one observation with flat keys and the right shapes, in few NumPy calls
-        (the general path costs about 15 us more per decision); None sends anything else to ``_dict``."""
-        assert self.obs_keys is not None
-        if not self._short_path or not isinstance(observation, Mapping):
-            return None
-        try:
-            values = [observation[key] for key in self.obs_keys]
-        except KeyError:
-            return None
-        try:
-            if [value.shape for value in values] != self._leaf_shapes:
-                return None
-            return np.concatenate(values, dtype=np.float32)[None], True
-        except (AttributeError, TypeError):  # lists, or values NumPy cannot cast without loss
-            return None
-
     def _dict(self, observation: Any) -> tuple[np.ndarray, bool]:
         assert self.obs_keys is not None
         if not isinstance(observation, Mapping):
             raise ValueError(
                 f"expected a dict observation with keys {list(self.obs_keys)}, got {type(observation).__name__}"
             )
+        try:  # plain lookups when no key is nested; get_path names a missing key
+            values = [observation[key] for key in self.obs_keys] if self._flat_keys else None
+        except KeyError:
+            values = None
+        if values is None:
+            values = [get_path(observation, key) for key in self.obs_keys]
+        if [np.shape(value) for value in values] == self._leaf_shapes:
+            # one observation, the decision loop's case: one concatenate with the cast (the per-key
+            # checks below cost about 15 us more per decision inside the loop)
+            leaves = values if self._flat_leaves else [np.ravel(value) for value in values]
+            return np.concatenate(leaves, dtype=np.float32, casting="unsafe")[None], True
         parts, single, batch_size = [], None, None
-        for key, shape in zip(self.obs_keys, self._leaf_shapes, strict=True):
-            value = np.asarray(get_path(observation, key), dtype=np.float32)
+        for key, shape, raw in zip(self.obs_keys, self._leaf_shapes, values, strict=True):
+            value = np.asarray(raw, dtype=np.float32)
             if value.shape == shape:
                 is_single, n = True, 1
             elif value.ndim == len(shape) + 1 and value.shape[1:] == shape:

@@ -36,15 +36,13 @@ def test_dict_flattens_in_key_order() -> None:
     [
         {"observation": np.arange(4.0), "desired_goal": np.array([8.0, 9.0])},  # float64, the envs' dtype
         {"observation": np.arange(4), "desired_goal": np.array([8, 9])},  # integers
-        {"observation": [0.0, 1.0, 2.0, 3.0], "desired_goal": (8.0, 9.0)},  # sequences take the general path
+        {"observation": [0.0, 1.0, 2.0, 3.0], "desired_goal": (8.0, 9.0)},  # plain sequences
     ],
 )
-def test_single_dict_short_path_matches_the_general_path(values: dict[str, object]) -> None:
+def test_single_dict_observation_of_any_numeric_type_flattens_to_float32(values: dict[str, object]) -> None:
     adapter = ObservationAdapter(DICT, ("observation", "desired_goal"))
     batch, single = adapter.to_batch(values)
-    general, general_single = adapter._dict(values)
-    assert single and general_single and batch.dtype == np.float32
-    np.testing.assert_array_equal(batch, general)
+    assert single and batch.dtype == np.float32
     assert batch.tolist() == [[0, 1, 2, 3, 8, 9]]
     values["observation"] = np.array([0.0, 1.0, np.nan, 3.0])
     with pytest.raises(ValueError, match="NaN or inf"):

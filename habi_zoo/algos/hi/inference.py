@@ -32,7 +32,7 @@ class HabitKernel:
 
     ``dtype=torch.bfloat16`` keeps the weights and activations in bfloat16: on CPUs with AMX a
     batch of 100 decides in 2.2 ms instead of 3.1 ms here, but the critic's argmax then picks a
-    different candidate for a few percent of states (near-ties), so it is opt-in.
+    different candidate for about 10% of states (near-ties), so it is opt-in.
     """
 
     def __init__(self, policy: HIPolicy, dtype: torch.dtype = torch.float32) -> None:

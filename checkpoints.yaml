@@ -48,55 +48,55 @@ checkpoints:
     task: hopper-medium
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dql-hopper-medium-replay:
     algo: dql
     task: hopper-medium-replay
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-replay-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dql-hopper-medium-expert:
     algo: dql
     task: hopper-medium-expert
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-expert-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dql-halfcheetah-medium:
     algo: dql
     task: halfcheetah-medium
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dql-halfcheetah-medium-replay:
     algo: dql
     task: halfcheetah-medium-replay
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-replay-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dql-halfcheetah-medium-expert:
     algo: dql
     task: halfcheetah-medium-expert
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-expert-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dql-walker2d-medium:
     algo: dql
     task: walker2d-medium
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dql-walker2d-medium-replay:
     algo: dql
     task: walker2d-medium-replay
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-replay-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dql-walker2d-medium-expert:
     algo: dql
     task: walker2d-medium-expert
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-expert-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dql-kitchen-complete:
     algo: dql
     task: kitchen-complete
@@ -193,55 +193,55 @@ checkpoints:
     task: hopper-medium
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-hopper-medium-replay:
     algo: dv
     task: hopper-medium-replay
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-replay-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-hopper-medium-expert:
     algo: dv
     task: hopper-medium-expert
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-expert-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-halfcheetah-medium:
     algo: dv
     task: halfcheetah-medium
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-halfcheetah-medium-replay:
     algo: dv
     task: halfcheetah-medium-replay
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-replay-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-halfcheetah-medium-expert:
     algo: dv
     task: halfcheetah-medium-expert
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-expert-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-walker2d-medium:
     algo: dv
     task: walker2d-medium
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-walker2d-medium-replay:
     algo: dv
     task: walker2d-medium-replay
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-replay-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-walker2d-medium-expert:
     algo: dv
     task: walker2d-medium-expert
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-expert-v0
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-kitchen-complete:
     algo: dv
     task: kitchen-complete
@@ -409,63 +409,63 @@ checkpoints:
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-v0
     teacher: dql-hopper-medium
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
   hi-hopper-medium-replay:
     algo: hi
     task: hopper-medium-replay
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-replay-v0
     teacher: dql-hopper-medium-replay
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
   hi-hopper-medium-expert:
     algo: hi
     task: hopper-medium-expert
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-expert-v0
     teacher: dql-hopper-medium-expert
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
   hi-halfcheetah-medium:
     algo: hi
     task: halfcheetah-medium
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-v0
     teacher: dql-halfcheetah-medium
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
   hi-halfcheetah-medium-replay:
     algo: hi
     task: halfcheetah-medium-replay
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-replay-v0
     teacher: dql-halfcheetah-medium-replay
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
   hi-halfcheetah-medium-expert:
     algo: hi
     task: halfcheetah-medium-expert
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-expert-v0
     teacher: dql-halfcheetah-medium-expert
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
   hi-walker2d-medium:
     algo: hi
     task: walker2d-medium
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-v0
     teacher: dql-walker2d-medium
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
   hi-walker2d-medium-replay:
     algo: hi
     task: walker2d-medium-replay
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-replay-v0
     teacher: dql-walker2d-medium-replay
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
   hi-walker2d-medium-expert:
     algo: hi
     task: walker2d-medium-expert
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-expert-v0
     teacher: dql-walker2d-medium-expert
-    reason: 'its dataset is not regenerated yet: the D4RL-procedure generator for locomotion is not part of this release'
+    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
   hi-kitchen-complete:
     algo: hi
     task: kitchen-complete

@@ -8,8 +8,6 @@ import sys
 from collections.abc import Sequence
 
 from habi_zoo.data.minari_io import (
-    DatasetCorruptError,
-    DatasetNotFoundError,
     datasets_root,
     is_local,
     list_local_ids,
@@ -35,9 +33,31 @@ def build_parser() -> argparse.ArgumentParser:
     info.add_argument("name", help="task name (e.g. maze2d-umaze) or Minari dataset id")
     info.add_argument("--json", action="store_true", help="print the summary as JSON")
     gen = sub.add_parser("generate", help="regenerate a task's dataset with its recipe")
-    gen.add_argument("task", help="task name, e.g. maze2d-umaze")
-    gen.add_argument("--steps", type=_positive_int, default=None, help="environment steps (default: the recipe's 1M)")
-    gen.add_argument("--seed", type=int, default=None, help="seed (default: the recipe's, 123 for pointmaze)")
+    gen.add_argument(
+        "task",
+        help="task name (e.g. maze2d-umaze, hopper-medium-replay) or a locomotion dataset (e.g. walker2d-expert)",
+    )
+    gen.add_argument(
+        "--steps", type=_positive_int, default=None, help="environment steps of rollouts (default: the recipe's 1M)"
+    )
+    gen.add_argument(
+        "--seed", type=int, default=None, help="rollout seed (default: the recipe's, 123 pointmaze, 1 locomotion)"
+    )
+    loco = gen.add_argument_group("locomotion (D4RL's procedure: SAC medium, its replay buffer, TQC expert)")
+    loco.add_argument("--sac-seed", type=int, default=None, help="seed of the medium SAC run (default 0)")
+    loco.add_argument(
+        "--stop-return",
+        type=float,
+        default=None,
+        help="SAC stops at the first evaluation reaching this mean return (default: D4RL's medium level)",
+    )
+    loco.add_argument("--sac-max-steps", type=_positive_int, default=None, help="SAC gives up after this many steps")
+    loco.add_argument(
+        "--experts-dir",
+        default=None,
+        help="folder of DLR-RM/rl-trained-agents holding tqc/<Env>-v3_1/ (default: $HABI_ZOO_EXPERTS_DIR, "
+        "else shared/data/rl-trained-agents beside the checkout)",
+    )
     gen.add_argument(
         "--ref-episodes",
         type=_positive_int,
@@ -95,8 +115,11 @@ def _cmd_info(name: str, as_json: bool) -> int:
 
 
 def _cmd_generate(args: argparse.Namespace) -> int:
+    from habi_zoo.data.generate.locomotion import parse_dataset_name
     from habi_zoo.data.generate.staging import remove_stale_staging
 
+    if parse_dataset_name(args.task) is not None:
+        return _cmd_generate_locomotion(args)
     task = get_task(args.task)
     if task.family != "maze2d":
         reason = task.data_status if not task.regenerable else "its generator is not part of this release yet"
@@ -109,6 +132,37 @@ def _cmd_generate(args: argparse.Namespace) -> int:
     overrides = {k: v for k, v in (("steps", args.steps), ("seed", args.seed)) if v is not None}
     recipe = PointMazeRecipe(**{**recipe.__dict__, **overrides})
     dataset_id = generate_pointmaze(task.name, recipe, progress=not args.no_progress, overwrite=args.overwrite)
+    print(f"wrote {dataset_id} to {datasets_root() / dataset_id}")
+    return _cmd_info(dataset_id, as_json=False)
+
+
+def _cmd_generate_locomotion(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from habi_zoo.data.generate.locomotion import LocomotionRecipe, generate_locomotion, parse_dataset_name
+    from habi_zoo.data.generate.staging import remove_stale_staging
+
+    parsed = parse_dataset_name(args.task)
+    assert parsed is not None
+    overrides = {
+        key: value
+        for key, value in (
+            ("rollout_steps", args.steps),
+            ("rollout_seed", args.seed),
+            ("sac_seed", args.sac_seed),
+            ("stop_return", args.stop_return),
+            ("sac_max_steps", args.sac_max_steps),
+        )
+        if value is not None
+    }
+    remove_stale_staging()
+    dataset_id = generate_locomotion(
+        args.task,
+        LocomotionRecipe(env=parsed[0], **overrides),
+        experts_dir=Path(args.experts_dir) if args.experts_dir else None,
+        progress=not args.no_progress,
+        overwrite=args.overwrite,
+    )
     print(f"wrote {dataset_id} to {datasets_root() / dataset_id}")
     return _cmd_info(dataset_id, as_json=False)
 
@@ -131,7 +185,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.action == "generate":
             return _cmd_generate(args)
         return _cmd_sample(args)
-    except (UnknownTaskError, DatasetNotFoundError, DatasetCorruptError, FileExistsError, ValueError) as exc:
+    except (UnknownTaskError, FileNotFoundError, FileExistsError, ValueError, RuntimeError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

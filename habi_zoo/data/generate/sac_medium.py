@@ -1,0 +1,263 @@
+"""Stage one of D4RL's locomotion recipe: train SAC online and stop it at the "medium" level.
+
+D4RL's medium policy is a Soft Actor-Critic run stopped early, at about a third of the expert's
+return; its replay buffer up to that point is the medium-replay dataset. This module trains
+Stable-Baselines3's SAC on a ``-v5`` env, evaluates it every ``eval_every`` steps with sampled
+(not greedy) actions, the way the datasets are later collected, and stops at the first
+evaluation whose mean return reaches ``stop_return``.
+
+The run is resumable: every ``checkpoint_every`` steps the model, its replay buffer and the
+evaluation history are written to a work folder (each file replaced atomically), and a later
+call continues from there. A resumed run restarts its interrupted episode; the cut is recorded
+so the replay buffer converts into episodes without a false join.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, cast
+
+import gymnasium as gym
+import numpy as np
+import torch
+from stable_baselines3 import SAC
+from stable_baselines3.common.buffers import ReplayBuffer
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
+
+PROGRESS_FILE = "progress.json"
+MODEL_FILE = "sac_model.zip"
+BUFFER_FILE = "replay_buffer.pkl"
+STOPPED_DIR = "stopped"
+
+
+@dataclass(frozen=True)
+class SacMediumRecipe:
+    """Settings of one medium SAC run; recorded in the metadata of every dataset made from it."""
+
+    env_id: str
+    stop_return: float
+    """Mean evaluation return (sampled actions) at which training stops."""
+    seed: int = 0
+    max_steps: int = 1_000_000
+    """Give up (with an error) if the stop return is not reached within this many env steps."""
+    eval_every: int = 5_000
+    eval_episodes: int = 10
+    checkpoint_every: int = 25_000
+    learning_starts: int = 10_000
+    """rl-baselines3-zoo's SAC setting for the MuJoCo envs; the rest are SB3's SAC defaults."""
+    max_episode_steps: int = 1000
+
+    def validate(self) -> None:
+        for name in ("max_steps", "eval_every", "eval_episodes", "checkpoint_every", "max_episode_steps"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name} must be a positive integer, got {getattr(self, name)}")
+        if self.learning_starts < 0:
+            raise ValueError(f"learning_starts must be >= 0, got {self.learning_starts}")
+
+    def run_name(self) -> str:
+        return f"{self.env_id}-sac-seed{self.seed}"
+
+
+@dataclass
+class SacProgress:
+    """What a run has done so far: written beside each checkpoint."""
+
+    recipe: dict[str, Any]
+    steps: int = 0
+    evaluations: list[dict[str, float]] = field(default_factory=list)
+    """One ``{"step", "mean_return", "std_return"}`` per evaluation."""
+    resume_cuts: list[int] = field(default_factory=list)
+    """Replay-buffer positions at which a resumed run restarted its episode."""
+    stopped: bool = False
+    stop_step: int | None = None
+    stop_return: float | None = None
+
+    def save(self, folder: Path) -> None:
+        _atomic_write_text(folder / PROGRESS_FILE, json.dumps(asdict(self), indent=2))
+
+    @classmethod
+    def load(cls, folder: Path) -> SacProgress:
+        return cls(**json.loads((folder / PROGRESS_FILE).read_text()))
+
+
+@dataclass(frozen=True)
+class StoppedSac:
+    """A finished medium run: the policy at the stopping point and its replay buffer."""
+
+    folder: Path
+    model: SAC
+    progress: SacProgress
+
+
+class SacDidNotReachTarget(RuntimeError):
+    """The run used ``max_steps`` without an evaluation reaching ``stop_return``."""
+
+
+def _atomic_write_text(path: Path, text: str) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def evaluate_sampled(
+    act: Callable[[np.ndarray], np.ndarray], env: gym.Env, episodes: int, seed: int
+) -> tuple[float, float]:
+    """Mean and std of the return of ``episodes`` episodes of ``act`` in ``env`` (first reset seeded)."""
+    returns = []
+    obs, _ = env.reset(seed=seed)
+    for _ in range(episodes):
+        total, done = 0.0, False
+        while not done:
+            obs, reward, terminated, truncated, _ = env.step(act(obs))
+            total += float(reward)
+            done = terminated or truncated
+        returns.append(total)
+        obs, _ = env.reset()
+    return float(np.mean(returns)), float(np.std(returns))
+
+
+def sampling_actor(model: Any) -> Callable[[np.ndarray], np.ndarray]:
+    """``obs (obs_dim,) -> action (act_dim,)`` with actions sampled from an SB3 SAC/TQC policy.
+
+    Calls the policy network directly: ``model.predict`` costs more than the env step here.
+    """
+    policy = model.policy
+
+    def act(obs: np.ndarray) -> np.ndarray:
+        with torch.no_grad():
+            scaled = policy._predict(torch.as_tensor(obs, dtype=torch.float32)[None], deterministic=False)
+        return np.asarray(policy.unscale_action(scaled.numpy()[0]), dtype=np.float32)
+
+    return act
+
+
+class _StopAndCheckpoint(BaseCallback):
+    def __init__(
+        self, recipe: SacMediumRecipe, folder: Path, progress: SacProgress, on_step: Callable[[int], None] | None
+    ):
+        super().__init__()
+        self.recipe, self.folder, self.progress, self.on_step_hook = recipe, folder, progress, on_step
+        self.eval_env = gym.make(recipe.env_id, max_episode_steps=recipe.max_episode_steps)
+
+    def _on_step(self) -> bool:
+        steps = self.num_timesteps
+        self.progress.steps = steps
+        if self.on_step_hook is not None:
+            self.on_step_hook(steps)
+        if steps % self.recipe.checkpoint_every == 0:
+            save_checkpoint(cast(OffPolicyAlgorithm, self.model), self.folder, self.progress)
+        if steps % self.recipe.eval_every != 0:
+            return True
+        mean, std = evaluate_sampled(
+            sampling_actor(self.model), self.eval_env, self.recipe.eval_episodes, seed=self.recipe.seed + 10_000 + steps
+        )
+        self.progress.evaluations.append({"step": steps, "mean_return": mean, "std_return": std})
+        if self.verbose:
+            print(f"[{self.recipe.run_name()}] step {steps}: sampled return {mean:.1f} +- {std:.1f}", flush=True)
+        if mean >= self.recipe.stop_return:
+            self.progress.stopped, self.progress.stop_step, self.progress.stop_return = True, steps, mean
+            return False
+        return True
+
+    def _on_training_end(self) -> None:
+        self.eval_env.close()
+
+
+def replay_buffer_of(model: SAC) -> ReplayBuffer:
+    if model.replay_buffer is None:
+        raise RuntimeError("the SAC model has no replay buffer loaded")
+    return model.replay_buffer
+
+
+def save_checkpoint(model: OffPolicyAlgorithm, folder: Path, progress: SacProgress) -> None:
+    """Model, replay buffer, then progress: the progress file is written last, so it never
+    points at a checkpoint that is not complete."""
+    tmp_model = folder / ("tmp-" + MODEL_FILE)
+    model.save(tmp_model)
+    os.replace(tmp_model, folder / MODEL_FILE)
+    tmp_buffer = folder / ("tmp-" + BUFFER_FILE)
+    model.save_replay_buffer(tmp_buffer)
+    os.replace(tmp_buffer, folder / BUFFER_FILE)
+    progress.save(folder)
+
+
+def _new_model(recipe: SacMediumRecipe) -> SAC:
+    env = gym.make(recipe.env_id, max_episode_steps=recipe.max_episode_steps)
+    return SAC(
+        "MlpPolicy",
+        env,
+        buffer_size=recipe.max_steps,  # never wraps: the whole run is the medium-replay data
+        learning_starts=recipe.learning_starts,
+        seed=recipe.seed,
+        device="cpu",
+        verbose=0,
+    )
+
+
+def train_medium_sac(
+    recipe: SacMediumRecipe,
+    work_root: Path,
+    verbose: bool = True,
+    on_step: Callable[[int], None] | None = None,
+) -> StoppedSac:
+    """Train (or resume, or just load) the medium SAC run of ``recipe`` under ``work_root``.
+
+    ``on_step(n)`` is called after each env step (tests use it to interrupt a run).
+    Raises :class:`SacDidNotReachTarget` when ``max_steps`` pass without reaching the target.
+    """
+    recipe.validate()
+    folder = work_root / recipe.run_name()
+    stopped_folder = folder / STOPPED_DIR
+    if (stopped_folder / PROGRESS_FILE).is_file():
+        return _load_stopped(stopped_folder, recipe)
+    folder.mkdir(parents=True, exist_ok=True)
+    if (folder / PROGRESS_FILE).is_file():
+        progress = SacProgress.load(folder)
+        _check_same_recipe(progress, recipe, folder)
+        model = SAC.load(folder / MODEL_FILE, device="cpu")
+        model.set_env(gym.make(recipe.env_id, max_episode_steps=recipe.max_episode_steps))
+        model.load_replay_buffer(folder / BUFFER_FILE)
+        model._last_obs = None  # saved with the model; None forces a fresh reset
+        progress.resume_cuts.append(int(replay_buffer_of(model).pos))
+        if verbose:
+            print(f"[{recipe.run_name()}] resuming at step {progress.steps} from {folder}", flush=True)
+    else:
+        progress = SacProgress(recipe=asdict(recipe))
+        model = _new_model(recipe)
+    callback = _StopAndCheckpoint(recipe, folder, progress, on_step)
+    callback.verbose = int(verbose)
+    remaining = recipe.max_steps - model.num_timesteps
+    if remaining > 0:
+        model.learn(total_timesteps=remaining, callback=callback, reset_num_timesteps=False)
+    if not progress.stopped:
+        save_checkpoint(model, folder, progress)
+        best = max((e["mean_return"] for e in progress.evaluations), default=float("nan"))
+        raise SacDidNotReachTarget(
+            f"SAC on {recipe.env_id} did not reach the stop return {recipe.stop_return} within "
+            f"{recipe.max_steps} steps (best evaluation {best:.1f}); raise max_steps or lower the target"
+        )
+    stopped_folder.mkdir(exist_ok=True)
+    save_checkpoint(model, stopped_folder, progress)
+    save_checkpoint(model, folder, progress)
+    return StoppedSac(stopped_folder, model, progress)
+
+
+def _check_same_recipe(progress: SacProgress, recipe: SacMediumRecipe, folder: Path) -> None:
+    if progress.recipe != asdict(recipe):
+        raise ValueError(
+            f"the SAC run in {folder} was started with other settings ({progress.recipe}); "
+            f"these are {asdict(recipe)}. Delete the folder or use the same settings to resume it."
+        )
+
+
+def _load_stopped(folder: Path, recipe: SacMediumRecipe) -> StoppedSac:
+    progress = SacProgress.load(folder)
+    _check_same_recipe(progress, recipe, folder)
+    model = SAC.load(folder / MODEL_FILE, device="cpu")
+    model.load_replay_buffer(folder / BUFFER_FILE)
+    return StoppedSac(folder, model, progress)

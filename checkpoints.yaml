@@ -102,19 +102,37 @@ checkpoints:
     task: kitchen-complete
     status: not_trained
     dataset_id: D4RL/kitchen/complete-v2
-    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+    reason: 'nothing has been trained on D4RL/kitchen/complete-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/complete-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: dql-kitchen-complete-scripted'
   dql-kitchen-partial:
     algo: dql
     task: kitchen-partial
     status: not_trained
     dataset_id: D4RL/kitchen/partial-v2
-    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+    reason: 'nothing has been trained on D4RL/kitchen/partial-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/partial-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: dql-kitchen-partial-scripted'
   dql-kitchen-mixed:
     algo: dql
     task: kitchen-mixed
     status: not_trained
     dataset_id: D4RL/kitchen/mixed-v2
-    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+    reason: 'nothing has been trained on D4RL/kitchen/mixed-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/mixed-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: dql-kitchen-mixed-scripted'
+  dql-kitchen-complete-scripted:
+    algo: dql
+    task: kitchen-complete-scripted
+    status: not_trained
+    dataset_id: habi-zoo/kitchen/complete-scripted-v0
+    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-complete-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
+  dql-kitchen-partial-scripted:
+    algo: dql
+    task: kitchen-partial-scripted
+    status: not_trained
+    dataset_id: habi-zoo/kitchen/partial-scripted-v0
+    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-partial-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
+  dql-kitchen-mixed-scripted:
+    algo: dql
+    task: kitchen-mixed-scripted
+    status: not_trained
+    dataset_id: habi-zoo/kitchen/mixed-scripted-v0
+    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-mixed-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
   dql-antmaze-medium-play:
     algo: dql
     task: antmaze-medium-play
@@ -247,19 +265,37 @@ checkpoints:
     task: kitchen-complete
     status: not_trained
     dataset_id: D4RL/kitchen/complete-v2
-    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+    reason: 'nothing has been trained on D4RL/kitchen/complete-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/complete-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: dv-kitchen-complete-scripted'
   dv-kitchen-partial:
     algo: dv
     task: kitchen-partial
     status: not_trained
     dataset_id: D4RL/kitchen/partial-v2
-    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+    reason: 'nothing has been trained on D4RL/kitchen/partial-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/partial-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: dv-kitchen-partial-scripted'
   dv-kitchen-mixed:
     algo: dv
     task: kitchen-mixed
     status: not_trained
     dataset_id: D4RL/kitchen/mixed-v2
-    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+    reason: 'nothing has been trained on D4RL/kitchen/mixed-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/mixed-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: dv-kitchen-mixed-scripted'
+  dv-kitchen-complete-scripted:
+    algo: dv
+    task: kitchen-complete-scripted
+    status: not_trained
+    dataset_id: habi-zoo/kitchen/complete-scripted-v0
+    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-complete-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
+  dv-kitchen-partial-scripted:
+    algo: dv
+    task: kitchen-partial-scripted
+    status: not_trained
+    dataset_id: habi-zoo/kitchen/partial-scripted-v0
+    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-partial-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
+  dv-kitchen-mixed-scripted:
+    algo: dv
+    task: kitchen-mixed-scripted
+    status: not_trained
+    dataset_id: habi-zoo/kitchen/mixed-scripted-v0
+    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-mixed-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
   dv-antmaze-medium-play:
     algo: dv
     task: antmaze-medium-play
@@ -472,21 +508,42 @@ checkpoints:
     status: not_trained
     dataset_id: D4RL/kitchen/complete-v2
     teacher: dv-kitchen-complete
-    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+    reason: 'nothing has been trained on D4RL/kitchen/complete-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/complete-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: hi-kitchen-complete-scripted'
   hi-kitchen-partial:
     algo: hi
     task: kitchen-partial
     status: not_trained
     dataset_id: D4RL/kitchen/partial-v2
     teacher: dv-kitchen-partial
-    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+    reason: 'nothing has been trained on D4RL/kitchen/partial-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/partial-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: hi-kitchen-partial-scripted'
   hi-kitchen-mixed:
     algo: hi
     task: kitchen-mixed
     status: not_trained
     dataset_id: D4RL/kitchen/mixed-v2
     teacher: dv-kitchen-mixed
-    reason: D4RL kitchen demonstrations cannot be obtained offline (human VR demonstrations)
+    reason: 'nothing has been trained on D4RL/kitchen/mixed-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/mixed-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: hi-kitchen-mixed-scripted'
+  hi-kitchen-complete-scripted:
+    algo: hi
+    task: kitchen-complete-scripted
+    status: not_trained
+    dataset_id: habi-zoo/kitchen/complete-scripted-v0
+    teacher: dv-kitchen-complete-scripted
+    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-complete-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
+  hi-kitchen-partial-scripted:
+    algo: hi
+    task: kitchen-partial-scripted
+    status: not_trained
+    dataset_id: habi-zoo/kitchen/partial-scripted-v0
+    teacher: dv-kitchen-partial-scripted
+    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-partial-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
+  hi-kitchen-mixed-scripted:
+    algo: hi
+    task: kitchen-mixed-scripted
+    status: not_trained
+    dataset_id: habi-zoo/kitchen/mixed-scripted-v0
+    teacher: dv-kitchen-mixed-scripted
+    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-mixed-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
   hi-antmaze-medium-play:
     algo: hi
     task: antmaze-medium-play

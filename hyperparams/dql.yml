@@ -56,6 +56,10 @@ walker2d-medium-expert: {grad_norm: 5.0}
 kitchen-complete: {n_timesteps: 250000, eta: 0.005, grad_norm: 9.0}
 kitchen-partial: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0}
 kitchen-mixed: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0}
+# The project's scripted-demonstrator kitchen data: the D4RL kitchen settings.
+kitchen-complete-scripted: {n_timesteps: 250000, eta: 0.005, grad_norm: 9.0}
+kitchen-partial-scripted: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0}
+kitchen-mixed-scripted: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0}
 
 # AntMaze: CQL's reward shaping (r - 0.5) * 4 and the max-Q backup over 10 next actions.
 antmaze-medium-play:

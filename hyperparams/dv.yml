@@ -42,6 +42,9 @@ maze2d-large: {}
 kitchen-complete: &kitchen {stride: 4, n_candidates: 150, return_mode: discounted, gamma: 0.997, rebase_xy: false}
 kitchen-partial: *kitchen
 kitchen-mixed: *kitchen
+kitchen-complete-scripted: *kitchen
+kitchen-partial-scripted: *kitchen
+kitchen-mixed-scripted: *kitchen
 
 # AntMaze: 40 tokens 25 steps apart and depth 8. The reference trains the planner only on
 # goal-reaching segments; habi-zoo's data layer does not cut antmaze episodes at the goal yet.

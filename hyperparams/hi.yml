@@ -35,6 +35,9 @@ maze2d-large: *dv_taught
 kitchen-complete: *dv_taught
 kitchen-partial: *dv_taught
 kitchen-mixed: *dv_taught
+kitchen-complete-scripted: *dv_taught
+kitchen-partial-scripted: *dv_taught
+kitchen-mixed-scripted: *dv_taught
 
 hopper-medium: {}
 hopper-medium-replay: {}

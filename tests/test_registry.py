@@ -145,7 +145,9 @@ def test_untrained_entry_explains_why_and_how() -> None:
     with pytest.raises(RegistryError) as info:
         HI.load("hi-kitchen-partial")
     message = str(info.value)
-    assert "D4RL kitchen demonstrations cannot be obtained offline" in message
+    assert "nothing has been trained on D4RL/kitchen/partial-v2" in message
+    assert "human VR demonstrations cannot be obtained offline" in message
+    assert "instead: hi-kitchen-partial-scripted" in message  # the project's own kitchen checkpoint
     assert "HI.zoo_hyperparams('kitchen-partial')" in message and ".save('hi-kitchen-partial')" in message
 
 

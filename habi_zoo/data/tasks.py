@@ -208,6 +208,38 @@ def _kitchen_tasks() -> list[Task]:
     return tasks
 
 
+def _kitchen_scripted_tasks() -> list[Task]:
+    """The project's own kitchen tasks: D4RL's envs and targets, data from a scripted demonstrator."""
+    tasks = []
+    for level, (subtasks, horizon) in _KITCHEN_TASKS.items():
+        tasks.append(
+            Task(
+                name=f"kitchen-{level}-scripted",
+                family="kitchen",
+                official_id=None,
+                regenerated_id=f"habi-zoo/kitchen/{level}-scripted-v0",
+                eval_env_id="FrankaKitchen-v1",
+                eval_env_kwargs=_frozen({"tasks_to_complete": subtasks, "max_episode_steps": horizon}),
+                horizon=horizon,
+                obs_keys=("observation",),
+                reference_scores=ReferenceScores(
+                    "0 and the number of target sub-tasks (4), as D4RL's kitchen", 0.0, 4.0
+                ),
+                data_env_kwargs=_frozen(
+                    {
+                        "tasks_to_complete": subtasks,
+                        "remove_task_when_completed": False,
+                        "terminate_on_tasks_completed": False,
+                        "max_episode_steps": horizon,
+                    }
+                ),
+                data_status="generated here by habi-zoo's scripted demonstrator (not D4RL's human demonstrations; "
+                "scores are not comparable with kitchen-" + level + ")",
+            )
+        )
+    return tasks
+
+
 _ANTMAZE_ENVS = {
     "medium-play": "AntMaze_Medium-v4",
     "medium-diverse": "AntMaze_Medium_Diverse_GR-v4",
@@ -239,7 +271,16 @@ def _antmaze_tasks() -> list[Task]:
 
 
 TASKS: MappingProxyType[str, Task] = MappingProxyType(
-    {t.name: t for t in [*_maze2d_tasks(), *_locomotion_tasks(), *_kitchen_tasks(), *_antmaze_tasks()]}
+    {
+        t.name: t
+        for t in [
+            *_maze2d_tasks(),
+            *_locomotion_tasks(),
+            *_kitchen_tasks(),
+            *_kitchen_scripted_tasks(),
+            *_antmaze_tasks(),
+        ]
+    }
 )
 
 

@@ -12,13 +12,23 @@ PAPER_TASKS = [
     *(f"kitchen-{lvl}" for lvl in ("complete", "partial", "mixed")),
     *(f"antmaze-{s}-{k}" for s in ("medium", "large") for k in ("play", "diverse")),
 ]
+SCRIPTED_KITCHEN_TASKS = [f"kitchen-{lvl}-scripted" for lvl in ("complete", "partial", "mixed")]
 
 
-def test_every_paper_task_is_known() -> None:
-    assert sorted(TASKS) == sorted(PAPER_TASKS)
+def test_every_paper_task_is_known_and_the_scripted_kitchen_tasks_besides() -> None:
+    assert sorted(TASKS) == sorted(PAPER_TASKS + SCRIPTED_KITCHEN_TASKS)
 
 
-@pytest.mark.parametrize("name", PAPER_TASKS)
+def test_scripted_kitchen_tasks_share_d4rl_envs_but_not_its_data() -> None:
+    for level in ("complete", "partial", "mixed"):
+        scripted, d4rl = get_task(f"kitchen-{level}-scripted"), get_task(f"kitchen-{level}")
+        assert scripted.official_id is None
+        assert scripted.regenerated_id == f"habi-zoo/kitchen/{level}-scripted-v0"
+        assert dict(scripted.eval_env_kwargs) == dict(d4rl.eval_env_kwargs)
+        assert "not comparable" in scripted.data_status
+
+
+@pytest.mark.parametrize("name", PAPER_TASKS + SCRIPTED_KITCHEN_TASKS)
 def test_task_entry_is_complete(name: str) -> None:
     task = TASKS[name]
     assert task.official_id or task.regenerated_id or task.data_status

@@ -41,8 +41,16 @@ def build_parser() -> argparse.ArgumentParser:
         "--steps", type=_positive_int, default=None, help="environment steps of rollouts (default: the recipe's 1M)"
     )
     gen.add_argument(
-        "--seed", type=int, default=None, help="rollout seed (default: the recipe's, 123 pointmaze, 1 locomotion)"
+        "--seed",
+        type=int,
+        default=None,
+        help="seed (default: the recipe's: 123 pointmaze, 1 locomotion rollouts, 0 kitchen)",
     )
+    kitchen = gen.add_argument_group("kitchen-*-scripted (habi-zoo's scripted demonstrator)")
+    kitchen.add_argument(
+        "--episodes", type=_positive_int, default=None, help="episodes to write (default 200 complete, 600 otherwise)"
+    )
+    kitchen.add_argument("--noise", type=float, default=None, help="std of the action noise (default 0.1)")
     loco = gen.add_argument_group("locomotion (D4RL's procedure: SAC medium, its replay buffer, TQC expert)")
     loco.add_argument("--sac-seed", type=int, default=None, help="seed of the medium SAC run (default 0)")
     loco.add_argument(
@@ -121,6 +129,8 @@ def _cmd_generate(args: argparse.Namespace) -> int:
     if parse_dataset_name(args.task) is not None:
         return _cmd_generate_locomotion(args)
     task = get_task(args.task)
+    if task.family == "kitchen" and task.regenerable:
+        return _cmd_generate_kitchen(args)
     if task.family != "maze2d":
         reason = task.data_status if not task.regenerable else "its generator is not part of this release yet"
         print(f"error: cannot generate {task.name!r}: {reason}", file=sys.stderr)
@@ -132,6 +142,26 @@ def _cmd_generate(args: argparse.Namespace) -> int:
     overrides = {k: v for k, v in (("steps", args.steps), ("seed", args.seed)) if v is not None}
     recipe = PointMazeRecipe(**{**recipe.__dict__, **overrides})
     dataset_id = generate_pointmaze(task.name, recipe, progress=not args.no_progress, overwrite=args.overwrite)
+    print(f"wrote {dataset_id} to {datasets_root() / dataset_id}")
+    return _cmd_info(dataset_id, as_json=False)
+
+
+def _cmd_generate_kitchen(args: argparse.Namespace) -> int:
+    from habi_zoo.data.generate.kitchen import KitchenRecipe, generate_kitchen
+    from habi_zoo.data.generate.staging import remove_stale_staging
+
+    if args.steps is not None:
+        raise ValueError("kitchen datasets are sized in episodes: use --episodes, not --steps")
+    level = args.task.removeprefix("kitchen-").removesuffix("-scripted")
+    overrides = {
+        key: value
+        for key, value in (("episodes", args.episodes), ("seed", args.seed), ("noise_std", args.noise))
+        if value is not None
+    }
+    remove_stale_staging()
+    dataset_id = generate_kitchen(
+        level, KitchenRecipe(level=level, **overrides), progress=not args.no_progress, overwrite=args.overwrite
+    )
     print(f"wrote {dataset_id} to {datasets_root() / dataset_id}")
     return _cmd_info(dataset_id, as_json=False)
 

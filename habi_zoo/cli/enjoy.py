@@ -63,13 +63,15 @@ def main(argv: Sequence[str] | None = None) -> int:
             total, steps, done = 0.0, 0, False
             while not done:
                 action, _ = model.predict(obs, deterministic=True)
-                obs, reward, terminated, truncated, _ = env.step(action)
+                obs, reward, terminated, truncated, info = env.step(action)
                 total += float(reward)
                 steps += 1
                 done = terminated or truncated or (args.max_steps is not None and steps >= args.max_steps)
                 if render_mode == "rgb_array":
                     frames.append(np.asarray(env.render()))
-            print(f"episode {episode}: return {total:.2f} over {steps} steps")
+            done_tasks = info.get("episode_task_completions")  # kitchen: the sub-tasks done, in order
+            tasks = f"; sub-tasks done: {', '.join(done_tasks) or 'none'}" if done_tasks is not None else ""
+            print(f"episode {episode}: return {total:.2f} over {steps} steps{tasks}")
     finally:
         env.close()
     if args.video is not None:

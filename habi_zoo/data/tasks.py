@@ -179,65 +179,47 @@ _KITCHEN_TASKS = {
 }
 
 
-def _kitchen_tasks() -> list[Task]:
-    tasks = []
-    for level, (subtasks, horizon) in _KITCHEN_TASKS.items():
-        tasks.append(
-            Task(
-                name=f"kitchen-{level}",
-                family="kitchen",
-                official_id=f"D4RL/kitchen/{level}-v2",
-                regenerated_id=None,
-                eval_env_id="FrankaKitchen-v1",
-                # D4RL's evaluation: a sub-task pays once when completed, so returns lie in [0, 4].
-                eval_env_kwargs=_frozen({"tasks_to_complete": subtasks, "max_episode_steps": horizon}),
-                horizon=horizon,
-                obs_keys=("observation",),
-                reference_scores=ReferenceScores("D4RL: 0 and the number of target sub-tasks (4)", 0.0, 4.0),
-                data_env_kwargs=_frozen(
-                    {
-                        "tasks_to_complete": subtasks,
-                        "remove_task_when_completed": False,
-                        "terminate_on_tasks_completed": False,
-                        "max_episode_steps": horizon,
-                    }
-                ),
-                data_status="not possible offline: D4RL's kitchen data are human VR demonstrations",
-            )
+def _kitchen_task(level: str, subtasks: list[str], horizon: int, scripted: bool) -> Task:
+    """D4RL's kitchen task, or (``scripted``) the project's own twin: same env, targets and horizon,
+    data from habi-zoo's scripted demonstrator instead of D4RL's human demonstrations."""
+    if scripted:
+        name, official_id = f"kitchen-{level}-scripted", None
+        regenerated_id: str | None = f"habi-zoo/kitchen/{level}-scripted-v0"
+        refs = "0 and the number of target sub-tasks (4), as D4RL's kitchen"
+        status = (
+            "generated here by habi-zoo's scripted demonstrator (not D4RL's human demonstrations; "
+            f"scores are not comparable with kitchen-{level})"
         )
-    return tasks
+    else:
+        name, official_id = f"kitchen-{level}", f"D4RL/kitchen/{level}-v2"
+        regenerated_id = None
+        refs = "D4RL: 0 and the number of target sub-tasks (4)"
+        status = "not possible offline: D4RL's kitchen data are human VR demonstrations"
+    return Task(
+        name=name,
+        family="kitchen",
+        official_id=official_id,
+        regenerated_id=regenerated_id,
+        eval_env_id="FrankaKitchen-v1",
+        # D4RL's evaluation: a sub-task pays once when completed, so returns lie in [0, 4].
+        eval_env_kwargs=_frozen({"tasks_to_complete": subtasks, "max_episode_steps": horizon}),
+        horizon=horizon,
+        obs_keys=("observation",),
+        reference_scores=ReferenceScores(refs, 0.0, 4.0),
+        data_env_kwargs=_frozen(
+            {
+                "tasks_to_complete": subtasks,
+                "remove_task_when_completed": False,
+                "terminate_on_tasks_completed": False,
+                "max_episode_steps": horizon,
+            }
+        ),
+        data_status=status,
+    )
 
 
-def _kitchen_scripted_tasks() -> list[Task]:
-    """The project's own kitchen tasks: D4RL's envs and targets, data from a scripted demonstrator."""
-    tasks = []
-    for level, (subtasks, horizon) in _KITCHEN_TASKS.items():
-        tasks.append(
-            Task(
-                name=f"kitchen-{level}-scripted",
-                family="kitchen",
-                official_id=None,
-                regenerated_id=f"habi-zoo/kitchen/{level}-scripted-v0",
-                eval_env_id="FrankaKitchen-v1",
-                eval_env_kwargs=_frozen({"tasks_to_complete": subtasks, "max_episode_steps": horizon}),
-                horizon=horizon,
-                obs_keys=("observation",),
-                reference_scores=ReferenceScores(
-                    "0 and the number of target sub-tasks (4), as D4RL's kitchen", 0.0, 4.0
-                ),
-                data_env_kwargs=_frozen(
-                    {
-                        "tasks_to_complete": subtasks,
-                        "remove_task_when_completed": False,
-                        "terminate_on_tasks_completed": False,
-                        "max_episode_steps": horizon,
-                    }
-                ),
-                data_status="generated here by habi-zoo's scripted demonstrator (not D4RL's human demonstrations; "
-                "scores are not comparable with kitchen-" + level + ")",
-            )
-        )
-    return tasks
+def _kitchen_tasks(scripted: bool) -> list[Task]:
+    return [_kitchen_task(level, subtasks, horizon, scripted) for level, (subtasks, horizon) in _KITCHEN_TASKS.items()]
 
 
 _ANTMAZE_ENVS = {
@@ -276,8 +258,8 @@ TASKS: MappingProxyType[str, Task] = MappingProxyType(
         for t in [
             *_maze2d_tasks(),
             *_locomotion_tasks(),
-            *_kitchen_tasks(),
-            *_kitchen_scripted_tasks(),
+            *_kitchen_tasks(scripted=False),
+            *_kitchen_tasks(scripted=True),
             *_antmaze_tasks(),
         ]
     }

@@ -118,6 +118,10 @@ class EpisodeRecord:
     env_seed: int
 
 
+def _copy(obs: dict[str, Any]) -> dict[str, Any]:
+    return {k: _copy(v) if isinstance(v, dict) else np.array(v, copy=True) for k, v in obs.items()}
+
+
 def _stack(observations: list[dict[str, Any]]) -> dict[str, Any]:
     first = observations[0]
     out: dict[str, Any] = {}
@@ -138,13 +142,13 @@ def demonstrate_episode(env: gym.Env, recipe: KitchenRecipe, index: int) -> Epis
     obs, _ = env.reset(seed=env_seed)
     demo.reset(env)
     kitchen: Any = env.unwrapped  # the MuJoCo KitchenEnv: its true state gives completion and contact points
-    observations, actions, rewards = [obs], [], []
+    observations, actions, rewards = [_copy(obs)], [], []
     completed: dict[str, int] = {}
     contacts: dict[str, list[float]] = {}
     for step in range(1, recipe.max_episode_steps + 1):
         action = demo(obs, env)
         obs, reward, _, _, _ = env.step(action)
-        observations.append(obs)
+        observations.append(_copy(obs))  # the env may hand out the same goal arrays every step
         actions.append(action)
         rewards.append(float(reward))
         for task in SUBTASKS:

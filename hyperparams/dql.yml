@@ -43,15 +43,19 @@ maze2d-umaze: &maze2d
 maze2d-medium: *maze2d
 maze2d-large: *maze2d
 
-halfcheetah-medium: {grad_norm: 9.0}
-halfcheetah-medium-replay: {grad_norm: 2.0}
-halfcheetah-medium-expert: {grad_norm: 7.0}
-hopper-medium: {grad_norm: 9.0}
-hopper-medium-replay: {grad_norm: 4.0}
-hopper-medium-expert: {grad_norm: 5.0}
-walker2d-medium: {grad_norm: 1.0}
-walker2d-medium-replay: {grad_norm: 4.0}
-walker2d-medium-expert: {grad_norm: 5.0}
+# Locomotion CPU profile: 3x128 nets (the states are 11-17-d), 20k steps: about 20 gradient
+# steps/s beside another job here, so about 15 minutes a task.
+halfcheetah-medium:
+  grad_norm: 9.0
+  cpu: &locomotion_cpu {n_timesteps: 20000, hidden_sizes: [128, 128, 128], critic_hidden_sizes: [128, 128, 128]}
+halfcheetah-medium-replay: {grad_norm: 2.0, cpu: *locomotion_cpu}
+halfcheetah-medium-expert: {grad_norm: 7.0, cpu: *locomotion_cpu}
+hopper-medium: {grad_norm: 9.0, cpu: *locomotion_cpu}
+hopper-medium-replay: {grad_norm: 4.0, cpu: *locomotion_cpu}
+hopper-medium-expert: {grad_norm: 5.0, cpu: *locomotion_cpu}
+walker2d-medium: {grad_norm: 1.0, cpu: *locomotion_cpu}
+walker2d-medium-replay: {grad_norm: 4.0, cpu: *locomotion_cpu}
+walker2d-medium-expert: {grad_norm: 5.0, cpu: *locomotion_cpu}
 
 kitchen-complete: {n_timesteps: 250000, eta: 0.005, grad_norm: 9.0}
 kitchen-partial: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0}

@@ -39,15 +39,18 @@ kitchen-complete-scripted: *dv_taught
 kitchen-partial-scripted: *dv_taught
 kitchen-mixed-scripted: *dv_taught
 
-hopper-medium: {}
-hopper-medium-replay: {}
-hopper-medium-expert: {}
-halfcheetah-medium: {}
-halfcheetah-medium-replay: {}
-halfcheetah-medium-expert: {}
-walker2d-medium: {}
-walker2d-medium-replay: {}
-walker2d-medium-expert: {}
+# Locomotion CPU profile: label a recorded random subset of 100,000 states (20k steps of batch 256
+# see each about 50 times) with 50 DQL candidates each.
+hopper-medium: &dql_taught_locomotion
+  cpu: {n_timesteps: 20000, beta_learning_rate: 0.02, max_states: 100000}
+hopper-medium-replay: *dql_taught_locomotion
+hopper-medium-expert: *dql_taught_locomotion
+halfcheetah-medium: *dql_taught_locomotion
+halfcheetah-medium-replay: *dql_taught_locomotion
+halfcheetah-medium-expert: *dql_taught_locomotion
+walker2d-medium: *dql_taught_locomotion
+walker2d-medium-replay: *dql_taught_locomotion
+walker2d-medium-expert: *dql_taught_locomotion
 
 antmaze-medium-play: &antmaze {label_stored: 1}
 antmaze-medium-diverse: *antmaze

@@ -43,11 +43,12 @@ maze2d-umaze: &maze2d
 maze2d-medium: *maze2d
 maze2d-large: *maze2d
 
-# Locomotion CPU profile: 3x128 nets (the states are 11-17-d), 20k steps: about 20 gradient
-# steps/s beside another job here, so about 15 minutes a task.
+# Locomotion CPU profile: the paper's 3x256 nets, so that the teacher decides at the paper's cost
+# (the habit's speed-up is measured against it), and 15k steps (0.75% of the paper's 2M): about
+# 15-25 minutes a task here, alone or beside another job.
 halfcheetah-medium:
   grad_norm: 9.0
-  cpu: &locomotion_cpu {n_timesteps: 20000, hidden_sizes: [128, 128, 128], critic_hidden_sizes: [128, 128, 128]}
+  cpu: &locomotion_cpu {n_timesteps: 15000}
 halfcheetah-medium-replay: {grad_norm: 2.0, cpu: *locomotion_cpu}
 halfcheetah-medium-expert: {grad_norm: 7.0, cpu: *locomotion_cpu}
 hopper-medium: {grad_norm: 9.0, cpu: *locomotion_cpu}

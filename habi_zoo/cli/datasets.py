@@ -57,7 +57,13 @@ def build_parser() -> argparse.ArgumentParser:
         "--stop-return",
         type=float,
         default=None,
-        help="SAC stops at the first evaluation reaching this mean return (default: D4RL's medium level)",
+        help="SAC stops once its evaluations reach this mean return (default: D4RL's medium level)",
+    )
+    loco.add_argument(
+        "--stop-window",
+        type=_positive_int,
+        default=None,
+        help="SAC stops when the mean of this many latest evaluations reaches the stop return (default 3)",
     )
     loco.add_argument("--sac-max-steps", type=_positive_int, default=None, help="SAC gives up after this many steps")
     loco.add_argument(
@@ -181,6 +187,7 @@ def _cmd_generate_locomotion(args: argparse.Namespace) -> int:
             ("rollout_seed", args.seed),
             ("sac_seed", args.sac_seed),
             ("stop_return", args.stop_return),
+            ("sac_stop_window", args.stop_window),
             ("sac_max_steps", args.sac_max_steps),
         )
         if value is not None

@@ -81,6 +81,8 @@ class LocomotionRecipe:
     sac_learning_starts: int = 10_000
     stop_return: float | None = None
     """Default: the env's approximate D4RL medium return."""
+    sac_stop_window: int = 3
+    """SAC stops when the mean of this many latest evaluations reaches ``stop_return``."""
 
     def validate(self) -> None:
         if self.env not in ENVS:
@@ -93,6 +95,7 @@ class LocomotionRecipe:
         return SacMediumRecipe(
             env_id=spec.env_id,
             stop_return=spec.medium_return if self.stop_return is None else self.stop_return,
+            stop_window=self.sac_stop_window,
             seed=self.sac_seed,
             max_steps=self.sac_max_steps,
             eval_every=self.sac_eval_every,
@@ -277,6 +280,7 @@ def _sac_summary(stopped: StoppedSac) -> dict[str, Any]:
         "sac_recipe": progress.recipe,
         "sac_stop_step": progress.stop_step,
         "sac_stop_return": progress.stop_return,
+        "sac_stop_rule_changes": list(progress.stop_rule_changes),
         "sac_evaluations": len(progress.evaluations),
         "sac_resume_cuts": list(progress.resume_cuts),
     }

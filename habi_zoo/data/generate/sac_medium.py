@@ -3,8 +3,10 @@
 D4RL's medium policy is a Soft Actor-Critic run stopped early, at about a third of the expert's
 return; its replay buffer up to that point is the medium-replay dataset. This module trains
 Stable-Baselines3's SAC on a ``-v5`` env, evaluates it every ``eval_every`` steps with sampled
-(not greedy) actions, the way the datasets are later collected, and stops at the first
-evaluation whose mean return reaches ``stop_return``.
+(not greedy) actions, the way the datasets are later collected, and stops once the mean return
+of the last ``stop_window`` evaluations reaches ``stop_return``. (A single evaluation is not
+enough where episodes end in falls: walker2d's first 10-episode evaluation above 3,000 came
+from a policy whose 1M-step rollouts average 2,424.)
 
 The run is resumable: every ``checkpoint_every`` steps the model, its replay buffer and the
 evaluation history are written to a work folder (each file replaced atomically), and a later
@@ -16,6 +18,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -42,6 +45,8 @@ class SacMediumRecipe:
     env_id: str
     stop_return: float
     """Mean evaluation return (sampled actions) at which training stops."""
+    stop_window: int = 3
+    """How many of the latest evaluations the stop rule averages."""
     seed: int = 0
     max_steps: int = 1_000_000
     """Give up (with an error) if the stop return is not reached within this many env steps."""
@@ -53,7 +58,14 @@ class SacMediumRecipe:
     max_episode_steps: int = 1000
 
     def validate(self) -> None:
-        for name in ("max_steps", "eval_every", "eval_episodes", "checkpoint_every", "max_episode_steps"):
+        for name in (
+            "max_steps",
+            "eval_every",
+            "eval_episodes",
+            "checkpoint_every",
+            "max_episode_steps",
+            "stop_window",
+        ):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name} must be a positive integer, got {getattr(self, name)}")
         if self.learning_starts < 0:
@@ -61,6 +73,18 @@ class SacMediumRecipe:
 
     def run_name(self) -> str:
         return f"{self.env_id}-sac-seed{self.seed}"
+
+    def first_stop(self, evaluations: list[dict[str, float]]) -> int | None:
+        """Index of the first evaluation at which this rule stops, or None."""
+        means = [e["mean_return"] for e in evaluations]
+        for end in range(self.stop_window, len(means) + 1):
+            if float(np.mean(means[end - self.stop_window : end])) >= self.stop_return:
+                return end - 1
+        return None
+
+
+STOP_FIELDS = ("stop_return", "stop_window", "max_steps")
+"""Recipe fields that decide only when a run stops, not how it trains: a run may resume under new ones."""
 
 
 @dataclass
@@ -76,6 +100,9 @@ class SacProgress:
     stopped: bool = False
     stop_step: int | None = None
     stop_return: float | None = None
+    """Mean return of the evaluations the stop rule averaged."""
+    stop_rule_changes: list[dict[str, Any]] = field(default_factory=list)
+    """``{"step", "from", "to"}`` each time the run was resumed under other stop settings."""
 
     def save(self, folder: Path) -> None:
         _atomic_write_text(folder / PROGRESS_FILE, json.dumps(asdict(self), indent=2))
@@ -159,8 +186,10 @@ class _StopAndCheckpoint(BaseCallback):
         self.progress.evaluations.append({"step": steps, "mean_return": mean, "std_return": std})
         if self.verbose:
             print(f"[{self.recipe.run_name()}] step {steps}: sampled return {mean:.1f} +- {std:.1f}", flush=True)
-        if mean >= self.recipe.stop_return:
-            self.progress.stopped, self.progress.stop_step, self.progress.stop_return = True, steps, mean
+        if self.recipe.first_stop(self.progress.evaluations) is not None:
+            window = self.progress.evaluations[-self.recipe.stop_window :]
+            self.progress.stopped, self.progress.stop_step = True, steps
+            self.progress.stop_return = float(np.mean([e["mean_return"] for e in window]))
             return False
         return True
 
@@ -214,11 +243,18 @@ def train_medium_sac(
     folder = work_root / recipe.run_name()
     stopped_folder = folder / STOPPED_DIR
     if (stopped_folder / PROGRESS_FILE).is_file():
-        return _load_stopped(stopped_folder, recipe)
+        progress = SacProgress.load(stopped_folder)
+        if _adopt_recipe(progress, recipe, folder):
+            return _load_stopped(stopped_folder, progress)
+        # The new stop rule wants more training: continue from the main checkpoint, which was
+        # written at the same step as the stopped copy.
+        shutil.rmtree(stopped_folder)
+        progress.save(folder)
     folder.mkdir(parents=True, exist_ok=True)
     if (folder / PROGRESS_FILE).is_file():
         progress = SacProgress.load(folder)
-        _check_same_recipe(progress, recipe, folder)
+        if _adopt_recipe(progress, recipe, folder):
+            raise RuntimeError(f"the SAC run in {folder} already meets its stop rule but has no stopped copy")
         model = SAC.load(folder / MODEL_FILE, device="cpu")
         model.set_env(gym.make(recipe.env_id, max_episode_steps=recipe.max_episode_steps))
         model.load_replay_buffer(folder / BUFFER_FILE)
@@ -237,6 +273,7 @@ def train_medium_sac(
     if not progress.stopped:
         save_checkpoint(model, folder, progress)
         best = max((e["mean_return"] for e in progress.evaluations), default=float("nan"))
+        # the error names the best single evaluation; the rule averages stop_window of them
         raise SacDidNotReachTarget(
             f"SAC on {recipe.env_id} did not reach the stop return {recipe.stop_return} within "
             f"{recipe.max_steps} steps (best evaluation {best:.1f}); raise max_steps or lower the target"
@@ -247,17 +284,48 @@ def train_medium_sac(
     return StoppedSac(stopped_folder, model, progress)
 
 
-def _check_same_recipe(progress: SacProgress, recipe: SacMediumRecipe, folder: Path) -> None:
-    if progress.recipe != asdict(recipe):
+def _adopt_recipe(progress: SacProgress, recipe: SacMediumRecipe, folder: Path) -> bool:
+    """Check that ``recipe`` may continue the run of ``progress``; returns whether it is stopped.
+
+    Training settings must match. Stop settings (:data:`STOP_FIELDS`) may change: the run then
+    counts as stopped if the new rule is met at its latest evaluation, and as still training if
+    the new rule is not met yet. A rule that would have stopped earlier cannot be honoured (the
+    policy and buffer are already past that point) and is an error.
+    """
+    saved = {"stop_window": 1, **progress.recipe}  # runs from before stop_window stopped on one evaluation
+    wanted = asdict(recipe)
+    training = {k: v for k, v in wanted.items() if k not in STOP_FIELDS}
+    if {k: saved.get(k) for k in training} != training:
         raise ValueError(
             f"the SAC run in {folder} was started with other settings ({progress.recipe}); "
-            f"these are {asdict(recipe)}. Delete the folder or use the same settings to resume it."
+            f"these are {wanted}. Delete the folder or use the same settings to resume it."
         )
+    if saved == wanted:
+        return progress.stopped
+    stop_at = recipe.first_stop(progress.evaluations)
+    last = len(progress.evaluations) - 1
+    if stop_at is not None and stop_at < last:
+        step = progress.evaluations[stop_at]["step"]
+        raise ValueError(
+            f"the SAC run in {folder} is at step {progress.steps}, but these stop settings would have "
+            f"stopped it at step {step}; delete the folder to train it again under them"
+        )
+    progress.stop_rule_changes.append(
+        {
+            "step": progress.steps,
+            "from": {k: saved.get(k) for k in STOP_FIELDS},
+            "to": {k: wanted[k] for k in STOP_FIELDS},
+        }
+    )
+    progress.recipe = wanted
+    progress.stopped = stop_at is not None
+    if not progress.stopped:
+        progress.stop_step, progress.stop_return = None, None
+    return progress.stopped
 
 
-def _load_stopped(folder: Path, recipe: SacMediumRecipe) -> StoppedSac:
-    progress = SacProgress.load(folder)
-    _check_same_recipe(progress, recipe, folder)
+def _load_stopped(folder: Path, progress: SacProgress) -> StoppedSac:
     model = SAC.load(folder / MODEL_FILE, device="cpu")
     model.load_replay_buffer(folder / BUFFER_FILE)
+    progress.save(folder)
     return StoppedSac(folder, model, progress)

@@ -26,6 +26,7 @@ from habi_zoo.data.minari_io import is_local
 
 # Stop at the first evaluation (step 400): the procedure, not the medium level, is under test.
 TINY = LocomotionRecipe(
+    sac_stop_window=1,
     env="hopper",
     rollout_steps=1500,
     sac_max_steps=1200,
@@ -161,3 +162,25 @@ def test_cli_refuses_a_missing_experts_folder(private_root: Path, capsys: pytest
     assert code == 2
     assert "TQC expert for halfcheetah not found: expected" in capsys.readouterr().err
     assert not is_local(dataset_id_for("halfcheetah", "expert"))
+
+
+def test_new_stop_settings_continue_a_stopped_run_and_are_recorded(private_root: Path) -> None:
+    once = LocomotionRecipe(**{**TINY.__dict__, "sac_seed": 9, "rollout_steps": 300})
+    generate_locomotion("hopper-medium-replay", once, progress=False, overwrite=True)  # stops at step 400
+    # Averaging two evaluations: the stopped run trains on to the next evaluation instead of restarting.
+    twice = LocomotionRecipe(**{**once.__dict__, "sac_stop_window": 2})
+    generate_locomotion("hopper-medium-replay", twice, progress=False, overwrite=True)
+    replay = minari.load_dataset(dataset_id_for("hopper", "medium-replay"))
+    meta = replay.storage.metadata["habi_zoo_recipe"]
+    assert meta["sac_stop_step"] == 800 and meta["sac_recipe"]["stop_window"] == 2
+    assert meta["sac_stop_rule_changes"] == [
+        {
+            "step": 400,
+            "from": {"stop_return": -1e9, "stop_window": 1, "max_steps": 1200},
+            "to": {"stop_return": -1e9, "stop_window": 2, "max_steps": 1200},
+        }
+    ]
+    assert replay.total_steps == 399 + 399  # the episode running at step 400 is cut there
+    # A rule that would have stopped before where the run already is cannot be honoured.
+    with pytest.raises(ValueError, match="would have stopped it at step 400"):
+        generate_locomotion("hopper-medium-replay", once, progress=False, overwrite=True)

@@ -83,6 +83,8 @@ class LocomotionRecipe:
     """Default: the env's approximate D4RL medium return."""
     sac_stop_window: int = 3
     """SAC stops when the mean of this many latest evaluations reaches ``stop_return``."""
+    sac_select_episodes: int = 30
+    """Episodes per snapshot when choosing the medium policy among the averaged evaluations."""
 
     def validate(self) -> None:
         if self.env not in ENVS:
@@ -96,6 +98,7 @@ class LocomotionRecipe:
             env_id=spec.env_id,
             stop_return=spec.medium_return if self.stop_return is None else self.stop_return,
             stop_window=self.sac_stop_window,
+            select_episodes=self.sac_select_episodes,
             seed=self.sac_seed,
             max_steps=self.sac_max_steps,
             eval_every=self.sac_eval_every,
@@ -228,7 +231,8 @@ def replay_buffer_episodes(stopped: StoppedSac) -> list[EpisodeBuffer]:
     resumed run restarted its episode, and at the buffer's end (the stopping point).
     """
     buffer = replay_buffer_of(stopped.model)
-    n = int(buffer.pos)
+    # medium-replay ends where the medium policy was taken (the whole buffer for older runs).
+    n = int(buffer.pos if stopped.progress.medium_buffer_pos is None else stopped.progress.medium_buffer_pos)
     obs, next_obs = buffer.observations[:n, 0], buffer.next_observations[:n, 0]
     actions = stopped.model.policy.unscale_action(buffer.actions[:n, 0])
     rewards = buffer.rewards[:n, 0]
@@ -281,6 +285,8 @@ def _sac_summary(stopped: StoppedSac) -> dict[str, Any]:
         "sac_stop_step": progress.stop_step,
         "sac_stop_return": progress.stop_return,
         "sac_stop_rule_changes": list(progress.stop_rule_changes),
+        "sac_medium_step": progress.medium_step,
+        "sac_selection": list(progress.selection),
         "sac_evaluations": len(progress.evaluations),
         "sac_resume_cuts": list(progress.resume_cuts),
     }

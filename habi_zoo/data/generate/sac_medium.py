@@ -6,7 +6,11 @@ Stable-Baselines3's SAC on a ``-v5`` env, evaluates it every ``eval_every`` step
 (not greedy) actions, the way the datasets are later collected, and stops once the mean return
 of the last ``stop_window`` evaluations reaches ``stop_return``. (A single evaluation is not
 enough where episodes end in falls: walker2d's first 10-episode evaluation above 3,000 came
-from a policy whose 1M-step rollouts average 2,424.)
+from a policy whose 1M-step rollouts average 2,424.) A policy snapshot is kept at each
+evaluation; once stopped, the snapshots of the averaged evaluations are evaluated again over
+``select_episodes`` episodes and the one nearest ``stop_return`` becomes the medium policy (a
+curve that jumps, like hopper's from about 1,100 to 2,900 in 5,000 steps, would otherwise stop
+past the level). medium-replay is the replay buffer up to that snapshot.
 
 The run is resumable: every ``checkpoint_every`` steps the model, its replay buffer and the
 evaluation history are written to a work folder (each file replaced atomically), and a later
@@ -36,6 +40,7 @@ PROGRESS_FILE = "progress.json"
 MODEL_FILE = "sac_model.zip"
 BUFFER_FILE = "replay_buffer.pkl"
 STOPPED_DIR = "stopped"
+SNAPSHOT_DIR = "snapshots"
 
 
 @dataclass(frozen=True)
@@ -47,6 +52,8 @@ class SacMediumRecipe:
     """Mean evaluation return (sampled actions) at which training stops."""
     stop_window: int = 3
     """How many of the latest evaluations the stop rule averages."""
+    select_episodes: int = 30
+    """Episodes per snapshot when choosing the medium policy; 0: the policy at the stopping step."""
     seed: int = 0
     max_steps: int = 1_000_000
     """Give up (with an error) if the stop return is not reached within this many env steps."""
@@ -68,6 +75,8 @@ class SacMediumRecipe:
         ):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name} must be a positive integer, got {getattr(self, name)}")
+        if self.select_episodes < 0:
+            raise ValueError(f"select_episodes must be >= 0, got {self.select_episodes}")
         if self.learning_starts < 0:
             raise ValueError(f"learning_starts must be >= 0, got {self.learning_starts}")
 
@@ -83,7 +92,7 @@ class SacMediumRecipe:
         return None
 
 
-STOP_FIELDS = ("stop_return", "stop_window", "max_steps")
+STOP_FIELDS = ("stop_return", "stop_window", "select_episodes", "max_steps")
 """Recipe fields that decide only when a run stops, not how it trains: a run may resume under new ones."""
 
 
@@ -94,13 +103,19 @@ class SacProgress:
     recipe: dict[str, Any]
     steps: int = 0
     evaluations: list[dict[str, float]] = field(default_factory=list)
-    """One ``{"step", "mean_return", "std_return"}`` per evaluation."""
+    """One ``{"step", "mean_return", "std_return", "buffer_pos"}`` per evaluation."""
     resume_cuts: list[int] = field(default_factory=list)
     """Replay-buffer positions at which a resumed run restarted its episode."""
     stopped: bool = False
     stop_step: int | None = None
     stop_return: float | None = None
     """Mean return of the evaluations the stop rule averaged."""
+    selection: list[dict[str, float]] = field(default_factory=list)
+    """The snapshots evaluated again after the stop: ``{"step", "mean_return", "std_return"}``."""
+    medium_step: int | None = None
+    """Step of the snapshot chosen as the medium policy."""
+    medium_buffer_pos: int | None = None
+    """Replay-buffer transitions stored when that snapshot was taken (the medium-replay size)."""
     stop_rule_changes: list[dict[str, Any]] = field(default_factory=list)
     """``{"step", "from", "to"}`` each time the run was resumed under other stop settings."""
 
@@ -183,7 +198,11 @@ class _StopAndCheckpoint(BaseCallback):
         mean, std = evaluate_sampled(
             sampling_actor(self.model), self.eval_env, self.recipe.eval_episodes, seed=self.recipe.seed + 10_000 + steps
         )
-        self.progress.evaluations.append({"step": steps, "mean_return": mean, "std_return": std})
+        model = cast(SAC, self.model)
+        self.progress.evaluations.append(
+            {"step": steps, "mean_return": mean, "std_return": std, "buffer_pos": replay_buffer_of(model).pos}
+        )
+        _keep_snapshot(model, self.folder, self.progress, self.recipe.stop_window)
         if self.verbose:
             print(f"[{self.recipe.run_name()}] step {steps}: sampled return {mean:.1f} +- {std:.1f}", flush=True)
         if self.recipe.first_stop(self.progress.evaluations) is not None:
@@ -195,6 +214,55 @@ class _StopAndCheckpoint(BaseCallback):
 
     def _on_training_end(self) -> None:
         self.eval_env.close()
+
+
+def _snapshot_path(folder: Path, step: int) -> Path:
+    return folder / SNAPSHOT_DIR / f"step-{step:08d}.zip"
+
+
+def _keep_snapshot(model: SAC, folder: Path, progress: SacProgress, keep: int) -> None:
+    """Save the policy of the latest evaluation; delete those the stop rule no longer averages."""
+    (folder / SNAPSHOT_DIR).mkdir(exist_ok=True)
+    model.save(_snapshot_path(folder, int(progress.evaluations[-1]["step"])))
+    wanted = {_snapshot_path(folder, int(e["step"])) for e in progress.evaluations[-keep:]}
+    for path in (folder / SNAPSHOT_DIR).glob("step-*.zip"):
+        if path not in wanted:
+            path.unlink()
+
+
+def select_medium_policy(recipe: SacMediumRecipe, folder: Path, progress: SacProgress, final: SAC) -> SAC:
+    """The snapshot, among those of the averaged evaluations, whose return is nearest the target.
+
+    Each is evaluated again over ``select_episodes`` fresh episodes; runs stopped before
+    snapshots existed have only their final policy to choose from.
+    """
+    window = progress.evaluations[-recipe.stop_window :]
+    candidates: list[tuple[dict[str, float], SAC]] = [
+        (e, SAC.load(_snapshot_path(folder, int(e["step"])), device="cpu"))
+        for e in window
+        if _snapshot_path(folder, int(e["step"])).is_file()
+    ]
+    if not candidates or recipe.select_episodes == 0:
+        candidates = [(progress.evaluations[-1], final)]
+    env = gym.make(recipe.env_id, max_episode_steps=recipe.max_episode_steps)
+    progress.selection = []
+    for evaluation, policy in candidates:
+        step = int(evaluation["step"])
+        if recipe.select_episodes:
+            mean, std = evaluate_sampled(
+                sampling_actor(policy), env, recipe.select_episodes, recipe.seed + 20_000 + step
+            )
+        else:
+            mean, std = evaluation["mean_return"], evaluation["std_return"]
+        progress.selection.append({"step": step, "mean_return": mean, "std_return": std})
+    env.close()
+    best = min(range(len(candidates)), key=lambda i: abs(progress.selection[i]["mean_return"] - recipe.stop_return))
+    chosen_eval, chosen = candidates[best]
+    progress.medium_step = int(chosen_eval["step"])
+    buffer_pos = chosen_eval.get("buffer_pos")
+    progress.medium_buffer_pos = None if buffer_pos is None else int(buffer_pos)
+    chosen.replay_buffer = final.replay_buffer
+    return chosen
 
 
 def replay_buffer_of(model: SAC) -> ReplayBuffer:
@@ -245,6 +313,10 @@ def train_medium_sac(
     if (stopped_folder / PROGRESS_FILE).is_file():
         progress = SacProgress.load(stopped_folder)
         if _adopt_recipe(progress, recipe, folder):
+            if progress.medium_step is None:  # stopped under other selection settings: choose again
+                final = SAC.load(folder / MODEL_FILE, device="cpu")
+                final.load_replay_buffer(folder / BUFFER_FILE)
+                return _finish(recipe, folder, progress, final)
             return _load_stopped(stopped_folder, progress)
         # The new stop rule wants more training: continue from the main checkpoint, which was
         # written at the same step as the stopped copy.
@@ -278,10 +350,18 @@ def train_medium_sac(
             f"SAC on {recipe.env_id} did not reach the stop return {recipe.stop_return} within "
             f"{recipe.max_steps} steps (best evaluation {best:.1f}); raise max_steps or lower the target"
         )
-    stopped_folder.mkdir(exist_ok=True)
-    save_checkpoint(model, stopped_folder, progress)
     save_checkpoint(model, folder, progress)
-    return StoppedSac(stopped_folder, model, progress)
+    return _finish(recipe, folder, progress, model)
+
+
+def _finish(recipe: SacMediumRecipe, folder: Path, progress: SacProgress, final: SAC) -> StoppedSac:
+    """Choose the medium policy and keep it, with the whole replay buffer, in ``stopped/``."""
+    medium = select_medium_policy(recipe, folder, progress, final)
+    stopped_folder = folder / STOPPED_DIR
+    stopped_folder.mkdir(exist_ok=True)
+    save_checkpoint(medium, stopped_folder, progress)
+    progress.save(folder)
+    return StoppedSac(stopped_folder, medium, progress)
 
 
 def _adopt_recipe(progress: SacProgress, recipe: SacMediumRecipe, folder: Path) -> bool:
@@ -292,7 +372,8 @@ def _adopt_recipe(progress: SacProgress, recipe: SacMediumRecipe, folder: Path) 
     the new rule is not met yet. A rule that would have stopped earlier cannot be honoured (the
     policy and buffer are already past that point) and is an error.
     """
-    saved = {"stop_window": 1, **progress.recipe}  # runs from before stop_window stopped on one evaluation
+    # Runs from before these settings existed stopped on one evaluation, at the stopping policy.
+    saved = {"stop_window": 1, "select_episodes": 0, **progress.recipe}
     wanted = asdict(recipe)
     training = {k: v for k, v in wanted.items() if k not in STOP_FIELDS}
     if {k: saved.get(k) for k in training} != training:
@@ -319,6 +400,7 @@ def _adopt_recipe(progress: SacProgress, recipe: SacMediumRecipe, folder: Path) 
     )
     progress.recipe = wanted
     progress.stopped = stop_at is not None
+    progress.selection, progress.medium_step, progress.medium_buffer_pos = [], None, None
     if not progress.stopped:
         progress.stop_step, progress.stop_return = None, None
     return progress.stopped

@@ -27,6 +27,7 @@ from habi_zoo.data.minari_io import is_local
 # Stop at the first evaluation (step 400): the procedure, not the medium level, is under test.
 TINY = LocomotionRecipe(
     sac_stop_window=1,
+    sac_select_episodes=0,
     env="hopper",
     rollout_steps=1500,
     sac_max_steps=1200,
@@ -176,11 +177,27 @@ def test_new_stop_settings_continue_a_stopped_run_and_are_recorded(private_root:
     assert meta["sac_stop_rule_changes"] == [
         {
             "step": 400,
-            "from": {"stop_return": -1e9, "stop_window": 1, "max_steps": 1200},
-            "to": {"stop_return": -1e9, "stop_window": 2, "max_steps": 1200},
+            "from": {"stop_return": -1e9, "stop_window": 1, "select_episodes": 0, "max_steps": 1200},
+            "to": {"stop_return": -1e9, "stop_window": 2, "select_episodes": 0, "max_steps": 1200},
         }
     ]
     assert replay.total_steps == 399 + 399  # the episode running at step 400 is cut there
     # A rule that would have stopped before where the run already is cannot be honoured.
     with pytest.raises(ValueError, match="would have stopped it at step 400"):
         generate_locomotion("hopper-medium-replay", once, progress=False, overwrite=True)
+
+
+def test_the_medium_policy_is_the_averaged_snapshot_nearest_the_target(private_root: Path) -> None:
+    recipe = LocomotionRecipe(
+        **{**TINY.__dict__, "sac_seed": 11, "sac_stop_window": 2, "sac_select_episodes": 3, "rollout_steps": 300}
+    )
+    generate_locomotion("hopper-medium-replay", recipe, progress=False, overwrite=True)
+    meta = minari.load_dataset(dataset_id_for("hopper", "medium-replay")).storage.metadata["habi_zoo_recipe"]
+    selection = meta["sac_selection"]
+    assert [s["step"] for s in selection] == [400, 800]  # the snapshots of the two averaged evaluations
+    nearest = min(selection, key=lambda s: abs(s["mean_return"] - recipe.stop_return))  # type: ignore[operator]
+    assert meta["sac_medium_step"] == nearest["step"] and meta["sac_stop_step"] == 800
+    replay = minari.load_dataset(dataset_id_for("hopper", "medium-replay"))
+    assert replay.total_steps == nearest["step"] - 1  # the buffer up to the chosen snapshot
+    snapshots = sorted(p.name for p in (work_root() / "Hopper-v5-sac-seed11" / "snapshots").iterdir())
+    assert snapshots == ["step-00000400.zip", "step-00000800.zip"]

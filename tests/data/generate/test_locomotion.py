@@ -195,7 +195,7 @@ def test_the_medium_policy_is_the_averaged_snapshot_nearest_the_target(private_r
     meta = minari.load_dataset(dataset_id_for("hopper", "medium-replay")).storage.metadata["habi_zoo_recipe"]
     selection = meta["sac_selection"]
     assert [s["step"] for s in selection] == [400, 800]  # the snapshots of the two averaged evaluations
-    nearest = min(selection, key=lambda s: abs(s["mean_return"] - recipe.stop_return))  # type: ignore[operator]
+    nearest = min(selection, key=lambda s: abs(s["mean_return"] - recipe.stop_return))
     assert meta["sac_medium_step"] == nearest["step"] and meta["sac_stop_step"] == 800
     replay = minari.load_dataset(dataset_id_for("hopper", "medium-replay"))
     assert replay.total_steps == nearest["step"] - 1  # the buffer up to the chosen snapshot

@@ -35,11 +35,11 @@ def main() -> None:
             f"| {div['distinct_plans']} | {div['distinct_task_orders_of_completion']} | "
             f"{len(meta['episode_indices'])} of {max(meta['episode_indices']) + 1} |"
         )
-        cells = [f"{div['contact_point_spread_cm'].get(t, float('nan')):.1f}" for t in SUBTASKS]
+        spread = div["contact_point_spread_cm"]
+        cells = [f"{spread[t]:.1f} cm" if t in spread else "-" for t in SUBTASKS]
         attempts = [f"{div['planned_tasks_done_per_task'][t]}/{div['attempts_per_task'][t]}" for t in SUBTASKS]
-        spreads.append(
-            f"| {task.name} | " + " | ".join(f"{a} ({c})" for a, c in zip(attempts, cells, strict=True)) + " |"
-        )
+        pairs = (f"{a} ({c})" if a != "0/0" else "-" for a, c in zip(attempts, cells, strict=True))
+        spreads.append(f"| {task.name} | " + " | ".join(pairs) + " |")
     print(
         "| dataset | episodes | transitions | episode length mean (min-max) | episodes with all 4 targets "
         "| mean targets done at the end | distinct plans | distinct completion orders | kept of demonstrated |"
@@ -47,7 +47,7 @@ def main() -> None:
     print("|---|---|---|---|---|---|---|---|---|")
     print("\n".join(rows))
     print()
-    print("Planned sub-tasks done / attempted, and the spread (cm) of the end-effector position at completion:")
+    print("Planned sub-tasks done / attempted, and the spread of the end-effector position at completion:")
     print()
     print("| dataset | " + " | ".join(SUBTASKS) + " |")
     print("|---|" + "---|" * len(SUBTASKS))

@@ -51,6 +51,7 @@ def summarize(env: str, level: str) -> dict[str, object] | None:
         "d4rl_transitions": D4RL_TRANSITIONS.get((env, level), D4RL_DEFAULT_TRANSITIONS.get(level)),
         "sac_stop_step": recipe.get("sac_stop_step"),
         "sac_stop_return": recipe.get("sac_stop_return"),
+        "sac_medium_step": recipe.get("sac_medium_step"),
     }
     if level == "medium":
         row["d4rl_medium_level"] = spec.medium_return
@@ -79,14 +80,15 @@ def main() -> None:
         print(json.dumps(rows, indent=2))
         return
     print(
-        "| dataset | transitions (D4RL) | episodes | mean return | normalized | SAC stop step | "
+        "| dataset | transitions (D4RL) | episodes | mean return | normalized | SAC stop step (medium policy) | "
         "SAC stop return | D4RL medium level | within 15% |"
     )
     print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(
             f"| {r['dataset']} | {_fmt(r['transitions'])} ({_fmt(r['d4rl_transitions'])}) | {_fmt(r['episodes'])} "
-            f"| {_fmt(r['mean_return'])} | {_fmt(r['normalized'])} | {_fmt(r['sac_stop_step'])} "
+            f"| {_fmt(r['mean_return'])} | {_fmt(r['normalized'])} "
+            f"| {_fmt(r['sac_stop_step'])} ({_fmt(r['sac_medium_step'])}) "
             f"| {_fmt(r['sac_stop_return'])} | {_fmt(r.get('d4rl_medium_level'), 0)} | {_fmt(r.get('within_15pct'))} |"
         )
 

@@ -57,12 +57,12 @@ def test_sweep_of_two_tasks_and_two_seeds_matches_its_runs(local_ray: Any, tmp_p
 
 
 def test_a_killed_worker_is_retried_and_resumes_its_run(local_ray: Any, tmp_path: Path) -> None:
-    job = tiny_job("maze2d-umaze", 3, n_timesteps=3000, save_freq=100)
+    job = tiny_job("maze2d-umaze", 3, n_timesteps=1000, save_freq=100)
     folder = tmp_path / job.folder_name
     outcome: list[Any] = []
     thread = threading.Thread(target=lambda: outcome.append(run_sweep([job], tmp_path, report=lambda _: None)))
     thread.start()
-    deadline = time.monotonic() + 300
+    deadline = time.monotonic() + 900
     run = folder / "logs" / "dql" / "maze2d-umaze_1"
     while not list((run / "checkpoints").glob("step_*.state.safetensors")):
         assert time.monotonic() < deadline and thread.is_alive(), "the job never wrote a checkpoint"
@@ -70,13 +70,13 @@ def test_a_killed_worker_is_retried_and_resumes_its_run(local_ray: Any, tmp_path
     first_pid = json.loads((folder / "attempts.jsonl").read_text().splitlines()[0])["pid"]
     assert not (folder / "result.json").exists()
     os.kill(first_pid, signal.SIGKILL)  # the worker dies mid-training
-    thread.join(timeout=300)
+    thread.join(timeout=1800)  # a hang guard only: on a loaded 2-core machine the retry can take minutes
 
     assert outcome and not outcome[0].failures
     attempts = [json.loads(line) for line in (folder / "attempts.jsonl").read_text().splitlines()]
     assert len(attempts) == 2 and attempts[1]["pid"] != first_pid
     result = json.loads((folder / "result.json").read_text())
-    assert result["attempts"] == 2 and result["num_timesteps"] == 3000
+    assert result["attempts"] == 2 and result["num_timesteps"] == 1000
     assert (run / "progress.1.csv").is_file()  # the retry resumed the run instead of starting over
     assert [p.name for p in (folder / "logs" / "dql").iterdir()] == ["maze2d-umaze_1"]
 

@@ -35,14 +35,13 @@ from tqdm.auto import tqdm
 
 from habi_zoo.data.generate.kitchen_demonstrator import DemoSettings, KitchenDemonstrator, criterion_met
 from habi_zoo.data.generate.kitchen_scripts import TASKS as SUBTASKS
-from habi_zoo.data.generate.staging import StagedDataset
+from habi_zoo.data.generate.staging import WORK_DIRNAME, StagedDataset
 from habi_zoo.data.minari_io import datasets_root, is_local
 from habi_zoo.data.tasks import TASK_METADATA_KEY, Task, get_task
 
 gym.register_envs(gymnasium_robotics)
 
 LEVELS = ("complete", "partial", "mixed")
-WORK_DIRNAME = ".habi-zoo-work"
 RECIPE_FILE = "recipe.json"
 
 

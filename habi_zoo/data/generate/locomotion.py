@@ -36,12 +36,11 @@ from habi_zoo.data.generate.sac_medium import (
     sampling_actor,
     train_medium_sac,
 )
-from habi_zoo.data.generate.staging import StagedDataset
+from habi_zoo.data.generate.staging import WORK_DIRNAME, StagedDataset
 from habi_zoo.data.minari_io import datasets_root, is_local, open_minari
 from habi_zoo.data.tasks import TASK_METADATA_KEY, TASKS
 
 LEVELS = ("medium", "medium-replay", "expert", "medium-expert")
-WORK_DIRNAME = ".habi-zoo-work"
 EXPERTS_ENV_VAR = "HABI_ZOO_EXPERTS_DIR"
 
 

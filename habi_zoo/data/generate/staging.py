@@ -11,6 +11,8 @@ from types import TracebackType
 from habi_zoo.data.minari_io import dataset_dir, datasets_root, is_local
 
 STAGING_DIRNAME = ".habi-zoo-staging"
+WORK_DIRNAME = ".habi-zoo-work"
+"""Beside the datasets: resumable intermediate work (SAC runs, kitchen shards), never a dataset id."""
 
 
 class DatasetExistsError(FileExistsError):

@@ -27,7 +27,6 @@ from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
-import gymnasium_robotics
 import minari
 import numpy as np
 from minari.data_collector import EpisodeBuffer
@@ -38,8 +37,7 @@ from habi_zoo.data.generate.kitchen_scripts import TASKS as SUBTASKS
 from habi_zoo.data.generate.staging import WORK_DIRNAME, StagedDataset
 from habi_zoo.data.minari_io import datasets_root, is_local
 from habi_zoo.data.tasks import TASK_METADATA_KEY, Task, get_task
-
-gym.register_envs(gymnasium_robotics)
+from habi_zoo.envs.make_env import make_env  # also registers the gymnasium-robotics envs
 
 LEVELS = ("complete", "partial", "mixed")
 RECIPE_FILE = "recipe.json"
@@ -245,6 +243,12 @@ def load_shard(path: Path) -> list[tuple[int, EpisodeRecord]]:
     return records
 
 
+def data_env(recipe: KitchenRecipe) -> gym.Env:
+    """The env episodes are demonstrated in: the task's targets and reward, capped at the recipe's length."""
+    kwargs = {**recipe.task.data_env_kwargs, "max_episode_steps": recipe.max_episode_steps}
+    return gym.make(recipe.task.eval_env_id, **kwargs)
+
+
 def work_folder(recipe: KitchenRecipe) -> Path:
     return datasets_root() / WORK_DIRNAME / f"kitchen-{recipe.level}-scripted-seed{recipe.seed}"
 
@@ -276,8 +280,7 @@ def collect_shards(
     shards are made until ``recipe.n_episodes`` episodes are accepted.
     """
     folder = _open_work_folder(recipe)
-    task = recipe.task
-    env = gym.make("FrankaKitchen-v1", **{**task.data_env_kwargs, "max_episode_steps": recipe.max_episode_steps})
+    env = data_env(recipe)
     records: list[tuple[int, EpisodeRecord]] = []
     bar = tqdm(total=recipe.n_episodes, desc=f"kitchen-{recipe.level}-scripted", unit="ep", disable=not progress)
     try:
@@ -372,14 +375,12 @@ def generate_kitchen(
         raise FileExistsError(f"dataset {dataset_id!r} already exists; pass --overwrite to replace it")
     records = collect_shards(recipe, progress, on_episode)
     with StagedDataset(dataset_id, overwrite=overwrite) as staged:
-        data_env = gym.make(
-            "FrankaKitchen-v1", **{**task.data_env_kwargs, "max_episode_steps": recipe.max_episode_steps}
-        )
-        eval_env = gym.make(task.eval_env_id, **task.eval_env_kwargs)
+        collection_env = data_env(recipe)
+        eval_env = make_env(task.name)
         dataset = minari.create_dataset_from_buffers(
             dataset_id=dataset_id,
             buffer=[_buffer(i, r) for i, (_, r) in enumerate(records)],
-            env=data_env,
+            env=collection_env,
             eval_env=eval_env.spec,
             algorithm_name="habi-zoo scripted demonstrator (DLS Cartesian controller, waypoint scripts)",
             author="habi-zoo",
@@ -392,7 +393,7 @@ def generate_kitchen(
                 "data (human VR demonstrations); scores are not comparable with D4RL kitchen scores."
             ),
         )
-        data_env.close()
+        collection_env.close()
         eval_env.close()
         settings = DemoSettings(noise_std=recipe.noise_std)
         dataset.storage.update_metadata(

@@ -48,91 +48,170 @@ checkpoints:
     task: hopper-medium
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate hopper-medium` (D4RL's procedure, about 1-3 h of one CPU core)
   dql-hopper-medium-replay:
     algo: dql
     task: hopper-medium-replay
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-replay-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate hopper-medium-replay` (D4RL's procedure, about 1-3 h of one
+      CPU core)
   dql-hopper-medium-expert:
     algo: dql
     task: hopper-medium-expert
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-expert-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate hopper-medium-expert` (D4RL's procedure, about 1-3 h of one
+      CPU core)
   dql-halfcheetah-medium:
     algo: dql
     task: halfcheetah-medium
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium` (D4RL's procedure, about 1-3 h of one CPU
+      core)
   dql-halfcheetah-medium-replay:
     algo: dql
     task: halfcheetah-medium-replay
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-replay-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium-replay` (D4RL's procedure, about 1-3 h of
+      one CPU core)
   dql-halfcheetah-medium-expert:
     algo: dql
     task: halfcheetah-medium-expert
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-expert-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium-expert` (D4RL's procedure, about 1-3 h of
+      one CPU core)
   dql-walker2d-medium:
     algo: dql
     task: walker2d-medium
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium` (D4RL's procedure, about 1-3 h of one CPU
+      core)
   dql-walker2d-medium-replay:
     algo: dql
     task: walker2d-medium-replay
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-replay-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium-replay` (D4RL's procedure, about 1-3 h of one
+      CPU core)
   dql-walker2d-medium-expert:
     algo: dql
     task: walker2d-medium-expert
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-expert-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium-expert` (D4RL's procedure, about 1-3 h of one
+      CPU core)
   dql-kitchen-complete:
     algo: dql
     task: kitchen-complete
     status: not_trained
     dataset_id: D4RL/kitchen/complete-v2
-    reason: 'nothing has been trained on D4RL/kitchen/complete-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/complete-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: dql-kitchen-complete-scripted'
+    reason: 'nothing has been trained on D4RL/kitchen/complete-v2: its human VR demonstrations cannot be obtained offline
+      (with the data, `minari download D4RL/kitchen/complete-v2` and the command below train one). Trained on habi-zoo''s
+      scripted demonstrations instead: dql-kitchen-complete-scripted'
   dql-kitchen-partial:
     algo: dql
     task: kitchen-partial
     status: not_trained
     dataset_id: D4RL/kitchen/partial-v2
-    reason: 'nothing has been trained on D4RL/kitchen/partial-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/partial-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: dql-kitchen-partial-scripted'
+    reason: 'nothing has been trained on D4RL/kitchen/partial-v2: its human VR demonstrations cannot be obtained offline (with
+      the data, `minari download D4RL/kitchen/partial-v2` and the command below train one). Trained on habi-zoo''s scripted
+      demonstrations instead: dql-kitchen-partial-scripted'
   dql-kitchen-mixed:
     algo: dql
     task: kitchen-mixed
     status: not_trained
     dataset_id: D4RL/kitchen/mixed-v2
-    reason: 'nothing has been trained on D4RL/kitchen/mixed-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/mixed-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: dql-kitchen-mixed-scripted'
+    reason: 'nothing has been trained on D4RL/kitchen/mixed-v2: its human VR demonstrations cannot be obtained offline (with
+      the data, `minari download D4RL/kitchen/mixed-v2` and the command below train one). Trained on habi-zoo''s scripted
+      demonstrations instead: dql-kitchen-mixed-scripted'
   dql-kitchen-complete-scripted:
     algo: dql
     task: kitchen-complete-scripted
     status: not_trained
     dataset_id: habi-zoo/kitchen/complete-scripted-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-complete-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
+    reason: its dataset comes from `habi-zoo datasets generate kitchen-complete-scripted` (habi-zoo's scripted demonstrator,
+      not D4RL's human demonstrations)
   dql-kitchen-partial-scripted:
     algo: dql
     task: kitchen-partial-scripted
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/kitchen/partial-scripted-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-partial-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
+    file: dql-kitchen-partial-scripted.zip
+    sha256: e0645c0d4ab7ff873972fc8fc727f63d54064809fe0b2390786baa76cc9c48b9
+    bundled_path: zoo/dql-kitchen-partial-scripted.zip
+    budget:
+      gradient_steps: 15000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      hidden_sizes:
+      - 256
+      - 256
+      - 256
+      batch_size: 256
+      eta: 0.005
+      seed: 0
+      train_wall_time_s: 1041
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 5.5
+      normalized_score_se: 1.036
+      mean_return: 0.22
+      return_se: 0.041
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 702.9
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 50
+        selection: softmax
+        temperature: 1.0
+      dataset_id: habi-zoo/kitchen/partial-scripted-v0
+      note: CPU budget (1.5% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
+        on habi-zoo/kitchen/partial-scripted-v0 (scripted demonstrations, not D4RL's)
   dql-kitchen-mixed-scripted:
     algo: dql
     task: kitchen-mixed-scripted
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/kitchen/mixed-scripted-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-mixed-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
+    file: dql-kitchen-mixed-scripted.zip
+    sha256: 1867e41c8547be19cf1d2e82599412e1ed4f59dd50eee980f70e158bdf05a7e6
+    bundled_path: zoo/dql-kitchen-mixed-scripted.zip
+    budget:
+      gradient_steps: 15000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      hidden_sizes:
+      - 256
+      - 256
+      - 256
+      batch_size: 256
+      eta: 0.005
+      seed: 0
+      train_wall_time_s: 1032
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 0.0
+      normalized_score_se: 0.0
+      mean_return: 0.0
+      return_se: 0.0
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 663.9
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 50
+        selection: softmax
+        temperature: 1.0
+      dataset_id: habi-zoo/kitchen/mixed-scripted-v0
+      note: CPU budget (1.5% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
+        on habi-zoo/kitchen/mixed-scripted-v0 (scripted demonstrations, not D4RL's)
   dql-antmaze-medium-play:
     algo: dql
     task: antmaze-medium-play
@@ -211,91 +290,170 @@ checkpoints:
     task: hopper-medium
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate hopper-medium` (D4RL's procedure, about 1-3 h of one CPU core)
   dv-hopper-medium-replay:
     algo: dv
     task: hopper-medium-replay
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-replay-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate hopper-medium-replay` (D4RL's procedure, about 1-3 h of one
+      CPU core)
   dv-hopper-medium-expert:
     algo: dv
     task: hopper-medium-expert
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-expert-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate hopper-medium-expert` (D4RL's procedure, about 1-3 h of one
+      CPU core)
   dv-halfcheetah-medium:
     algo: dv
     task: halfcheetah-medium
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium` (D4RL's procedure, about 1-3 h of one CPU
+      core)
   dv-halfcheetah-medium-replay:
     algo: dv
     task: halfcheetah-medium-replay
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-replay-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium-replay` (D4RL's procedure, about 1-3 h of
+      one CPU core)
   dv-halfcheetah-medium-expert:
     algo: dv
     task: halfcheetah-medium-expert
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-expert-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium-expert` (D4RL's procedure, about 1-3 h of
+      one CPU core)
   dv-walker2d-medium:
     algo: dv
     task: walker2d-medium
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium` (D4RL's procedure, about 1-3 h of one CPU
+      core)
   dv-walker2d-medium-replay:
     algo: dv
     task: walker2d-medium-replay
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-replay-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium-replay` (D4RL's procedure, about 1-3 h of one
+      CPU core)
   dv-walker2d-medium-expert:
     algo: dv
     task: walker2d-medium-expert
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-expert-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium-expert` (D4RL's procedure, about 1-3 h of one
+      CPU core)
   dv-kitchen-complete:
     algo: dv
     task: kitchen-complete
     status: not_trained
     dataset_id: D4RL/kitchen/complete-v2
-    reason: 'nothing has been trained on D4RL/kitchen/complete-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/complete-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: dv-kitchen-complete-scripted'
+    reason: 'nothing has been trained on D4RL/kitchen/complete-v2: its human VR demonstrations cannot be obtained offline
+      (with the data, `minari download D4RL/kitchen/complete-v2` and the command below train one). Trained on habi-zoo''s
+      scripted demonstrations instead: dv-kitchen-complete-scripted'
   dv-kitchen-partial:
     algo: dv
     task: kitchen-partial
     status: not_trained
     dataset_id: D4RL/kitchen/partial-v2
-    reason: 'nothing has been trained on D4RL/kitchen/partial-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/partial-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: dv-kitchen-partial-scripted'
+    reason: 'nothing has been trained on D4RL/kitchen/partial-v2: its human VR demonstrations cannot be obtained offline (with
+      the data, `minari download D4RL/kitchen/partial-v2` and the command below train one). Trained on habi-zoo''s scripted
+      demonstrations instead: dv-kitchen-partial-scripted'
   dv-kitchen-mixed:
     algo: dv
     task: kitchen-mixed
     status: not_trained
     dataset_id: D4RL/kitchen/mixed-v2
-    reason: 'nothing has been trained on D4RL/kitchen/mixed-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/mixed-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: dv-kitchen-mixed-scripted'
+    reason: 'nothing has been trained on D4RL/kitchen/mixed-v2: its human VR demonstrations cannot be obtained offline (with
+      the data, `minari download D4RL/kitchen/mixed-v2` and the command below train one). Trained on habi-zoo''s scripted
+      demonstrations instead: dv-kitchen-mixed-scripted'
   dv-kitchen-complete-scripted:
     algo: dv
     task: kitchen-complete-scripted
     status: not_trained
     dataset_id: habi-zoo/kitchen/complete-scripted-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-complete-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
+    reason: its dataset comes from `habi-zoo datasets generate kitchen-complete-scripted` (habi-zoo's scripted demonstrator,
+      not D4RL's human demonstrations)
   dv-kitchen-partial-scripted:
     algo: dv
     task: kitchen-partial-scripted
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/kitchen/partial-scripted-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-partial-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
+    file: dv-kitchen-partial-scripted.zip
+    sha256: c3a25f218c6d129863fe60b842d11dfb89f24861b1b766d394419efbe2794e62
+    bundled_path: zoo/dv-kitchen-partial-scripted.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      d_model: 128
+      depth: 2
+      batch_size: 64
+      ema_decay: 0.999
+      seed: 0
+      train_wall_time_s: 3172
+      eval_candidates: 10
+      eval_sampling_steps: 10
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 0.5
+      normalized_score_se: 0.35
+      mean_return: 0.02
+      return_se: 0.014
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 40.9
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 10
+        sampling_steps: 10
+      dataset_id: habi-zoo/kitchen/partial-scripted-v0
+      note: 'CPU budget (2% of the paper''s steps); sampler saved with 10 candidates and 10 DDIM steps (paper: 150 and 20);
+        evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/kitchen/partial-scripted-v0 (scripted demonstrations,
+        not D4RL''s)'
   dv-kitchen-mixed-scripted:
     algo: dv
     task: kitchen-mixed-scripted
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/kitchen/mixed-scripted-v0
-    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-mixed-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
+    file: dv-kitchen-mixed-scripted.zip
+    sha256: 9de2126bb1bef303f2e3c4b7f878def81b6253758ca3ecb9340c3b79ed2c148b
+    bundled_path: zoo/dv-kitchen-mixed-scripted.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      d_model: 128
+      depth: 2
+      batch_size: 64
+      ema_decay: 0.999
+      seed: 0
+      train_wall_time_s: 3131
+      eval_candidates: 10
+      eval_sampling_steps: 10
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 1.5
+      normalized_score_se: 0.594
+      mean_return: 0.06
+      return_se: 0.024
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 40.5
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 10
+        sampling_steps: 10
+      dataset_id: habi-zoo/kitchen/mixed-scripted-v0
+      note: 'CPU budget (2% of the paper''s steps); sampler saved with 10 candidates and 10 DDIM steps (paper: 150 and 20);
+        evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/kitchen/mixed-scripted-v0 (scripted demonstrations,
+        not D4RL''s)'
   dv-antmaze-medium-play:
     algo: dv
     task: antmaze-medium-play
@@ -445,105 +603,182 @@ checkpoints:
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-v0
     teacher: dql-hopper-medium
-    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate hopper-medium` (D4RL's procedure, about 1-3 h of one CPU core)
   hi-hopper-medium-replay:
     algo: hi
     task: hopper-medium-replay
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-replay-v0
     teacher: dql-hopper-medium-replay
-    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate hopper-medium-replay` (D4RL's procedure, about 1-3 h of one
+      CPU core)
   hi-hopper-medium-expert:
     algo: hi
     task: hopper-medium-expert
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-expert-v0
     teacher: dql-hopper-medium-expert
-    reason: 'its dataset comes from `habi-zoo datasets generate hopper-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate hopper-medium-expert` (D4RL's procedure, about 1-3 h of one
+      CPU core)
   hi-halfcheetah-medium:
     algo: hi
     task: halfcheetah-medium
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-v0
     teacher: dql-halfcheetah-medium
-    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium` (D4RL's procedure, about 1-3 h of one CPU
+      core)
   hi-halfcheetah-medium-replay:
     algo: hi
     task: halfcheetah-medium-replay
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-replay-v0
     teacher: dql-halfcheetah-medium-replay
-    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium-replay` (D4RL's procedure, about 1-3 h of
+      one CPU core)
   hi-halfcheetah-medium-expert:
     algo: hi
     task: halfcheetah-medium-expert
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-expert-v0
     teacher: dql-halfcheetah-medium-expert
-    reason: 'its dataset comes from `habi-zoo datasets generate halfcheetah-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium-expert` (D4RL's procedure, about 1-3 h of
+      one CPU core)
   hi-walker2d-medium:
     algo: hi
     task: walker2d-medium
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-v0
     teacher: dql-walker2d-medium
-    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium` (D4RL's procedure, about 1-3 h of one CPU
+      core)
   hi-walker2d-medium-replay:
     algo: hi
     task: walker2d-medium-replay
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-replay-v0
     teacher: dql-walker2d-medium-replay
-    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium-replay` (D4RL's procedure, about 1-3 h of one
+      CPU core)
   hi-walker2d-medium-expert:
     algo: hi
     task: walker2d-medium-expert
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-expert-v0
     teacher: dql-walker2d-medium-expert
-    reason: 'its dataset comes from `habi-zoo datasets generate walker2d-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium-expert` (D4RL's procedure, about 1-3 h of one
+      CPU core)
   hi-kitchen-complete:
     algo: hi
     task: kitchen-complete
     status: not_trained
     dataset_id: D4RL/kitchen/complete-v2
     teacher: dv-kitchen-complete
-    reason: 'nothing has been trained on D4RL/kitchen/complete-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/complete-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: hi-kitchen-complete-scripted'
+    reason: 'nothing has been trained on D4RL/kitchen/complete-v2: its human VR demonstrations cannot be obtained offline
+      (with the data, `minari download D4RL/kitchen/complete-v2` and the command below train one). Trained on habi-zoo''s
+      scripted demonstrations instead: hi-kitchen-complete-scripted'
   hi-kitchen-partial:
     algo: hi
     task: kitchen-partial
     status: not_trained
     dataset_id: D4RL/kitchen/partial-v2
     teacher: dv-kitchen-partial
-    reason: 'nothing has been trained on D4RL/kitchen/partial-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/partial-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: hi-kitchen-partial-scripted'
+    reason: 'nothing has been trained on D4RL/kitchen/partial-v2: its human VR demonstrations cannot be obtained offline (with
+      the data, `minari download D4RL/kitchen/partial-v2` and the command below train one). Trained on habi-zoo''s scripted
+      demonstrations instead: hi-kitchen-partial-scripted'
   hi-kitchen-mixed:
     algo: hi
     task: kitchen-mixed
     status: not_trained
     dataset_id: D4RL/kitchen/mixed-v2
     teacher: dv-kitchen-mixed
-    reason: 'nothing has been trained on D4RL/kitchen/mixed-v2: its human VR demonstrations cannot be obtained offline (with the data, `minari download D4RL/kitchen/mixed-v2` and the command below train one). Trained on habi-zoo''s scripted demonstrations instead: hi-kitchen-mixed-scripted'
+    reason: 'nothing has been trained on D4RL/kitchen/mixed-v2: its human VR demonstrations cannot be obtained offline (with
+      the data, `minari download D4RL/kitchen/mixed-v2` and the command below train one). Trained on habi-zoo''s scripted
+      demonstrations instead: hi-kitchen-mixed-scripted'
   hi-kitchen-complete-scripted:
     algo: hi
     task: kitchen-complete-scripted
     status: not_trained
     dataset_id: habi-zoo/kitchen/complete-scripted-v0
     teacher: dv-kitchen-complete-scripted
-    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-complete-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
+    reason: its dataset comes from `habi-zoo datasets generate kitchen-complete-scripted` (habi-zoo's scripted demonstrator,
+      not D4RL's human demonstrations)
   hi-kitchen-partial-scripted:
     algo: hi
     task: kitchen-partial-scripted
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/kitchen/partial-scripted-v0
     teacher: dv-kitchen-partial-scripted
-    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-partial-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
+    file: hi-kitchen-partial-scripted.zip
+    sha256: 39390af03eda9d00eff0384edf764cf038743f149294dd6b18f09174a7601a22
+    bundled_path: zoo/hi-kitchen-partial-scripted.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 10000
+      teacher_candidates: 20
+      stored_candidates: 20
+      latent_dim: 256
+      hidden_size: 256
+      seed: 0
+      train_wall_time_s: 460
+      labeling_wall_time_s: about 930 (DV teacher, 10 DDIM steps)
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 1.0
+      normalized_score_se: 0.49
+      mean_return: 0.04
+      return_se: 0.02
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 6545.5
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/kitchen/partial-scripted-v0
+      note: CPU budget (2% of the paper's steps), habitized from dv-kitchen-partial-scripted; evaluated with habi-zoo eval
+        --episodes 100 --n-envs 10 on habi-zoo/kitchen/partial-scripted-v0 (scripted demonstrations, not D4RL's)
   hi-kitchen-mixed-scripted:
     algo: hi
     task: kitchen-mixed-scripted
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/kitchen/mixed-scripted-v0
     teacher: dv-kitchen-mixed-scripted
-    reason: 'its dataset comes from `habi-zoo datasets generate kitchen-mixed-scripted` (habi-zoo''s scripted demonstrator, not D4RL''s human demonstrations)'
+    file: hi-kitchen-mixed-scripted.zip
+    sha256: d19c1e87cd8248a9ad283169b7e08c1f37bd0485db1420ebd1ab8ee754ea7da1
+    bundled_path: zoo/hi-kitchen-mixed-scripted.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 10000
+      teacher_candidates: 20
+      stored_candidates: 20
+      latent_dim: 256
+      hidden_size: 256
+      seed: 0
+      train_wall_time_s: 493
+      labeling_wall_time_s: about 920 (DV teacher, 10 DDIM steps)
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 1.25
+      normalized_score_se: 0.545
+      mean_return: 0.05
+      return_se: 0.022
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 6807.3
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/kitchen/mixed-scripted-v0
+      note: CPU budget (2% of the paper's steps), habitized from dv-kitchen-mixed-scripted; evaluated with habi-zoo eval --episodes
+        100 --n-envs 10 on habi-zoo/kitchen/mixed-scripted-v0 (scripted demonstrations, not D4RL's)
   hi-antmaze-medium-play:
     algo: hi
     task: antmaze-medium-play

@@ -61,10 +61,12 @@ walker2d-medium-expert: {grad_norm: 5.0, cpu: *locomotion_cpu}
 kitchen-complete: {n_timesteps: 250000, eta: 0.005, grad_norm: 9.0}
 kitchen-partial: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0}
 kitchen-mixed: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0}
-# The project's scripted-demonstrator kitchen data: the D4RL kitchen settings.
-kitchen-complete-scripted: {n_timesteps: 250000, eta: 0.005, grad_norm: 9.0}
-kitchen-partial-scripted: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0}
-kitchen-mixed-scripted: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0}
+# The project's scripted-demonstrator kitchen data: the D4RL kitchen settings; the CPU profile
+# keeps the paper's 3x256 nets (the state is 59-d) and runs 15k steps, about 25 minutes beside
+# another job.
+kitchen-complete-scripted: {n_timesteps: 250000, eta: 0.005, grad_norm: 9.0, cpu: &kitchen_cpu {n_timesteps: 15000}}
+kitchen-partial-scripted: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0, cpu: *kitchen_cpu}
+kitchen-mixed-scripted: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0, cpu: *kitchen_cpu}
 
 # AntMaze: CQL's reward shaping (r - 0.5) * 4 and the max-Q backup over 10 next actions.
 antmaze-medium-play:

@@ -39,6 +39,8 @@ maze2d-large: {}
 
 # Kitchen: 32 tokens 4 steps apart, raw rewards (sub-tasks done), gamma 0.997, 150 candidates.
 # The release has configs for partial and mixed only; complete uses the same.
+# The bundled *-scripted checkpoints keep this training profile and are saved with a CPU sampler
+# of 10 plans x 10 DDIM steps, as dv-maze2d-umaze (docs/results.md).
 kitchen-complete: &kitchen {stride: 4, n_candidates: 150, return_mode: discounted, gamma: 0.997, rebase_xy: false}
 kitchen-partial: *kitchen
 kitchen-mixed: *kitchen

@@ -5,7 +5,7 @@
 # 1M steps; 50 teacher candidates per state, of which 20 (maze2d, kitchen), 10 (locomotion) or
 # 1 (antmaze) are kept for the critic; 5 prior samples per decision.
 # CPU profile: 20k steps, and beta's learning rate raised to 0.02 - at 3e-4 log beta moves only
-# about 6 in 20k steps, so the KL would not reach its target within the budget. DV-taught tasks
+# about 6 in 20k steps, so the KL would not reach its target within the budget. DV-taught maze2d tasks
 # label a recorded random subset of 20,000 states with 20 teacher plans each: about 27 minutes
 # with the bundled dv-maze2d-umaze (10 DDIM steps), the recipe of the bundled hi-maze2d-umaze.
 
@@ -35,9 +35,14 @@ maze2d-large: *dv_taught
 kitchen-complete: *dv_taught
 kitchen-partial: *dv_taught
 kitchen-mixed: *dv_taught
-kitchen-complete-scripted: *dv_taught
-kitchen-partial-scripted: *dv_taught
-kitchen-mixed-scripted: *dv_taught
+# The scripted kitchen tasks: 10,000 labeled states, because a kitchen DV plan (59-d states,
+# 32 tokens) costs more than a maze2d one; about 20 minutes of labeling beside another job.
+kitchen-complete-scripted: &dv_taught_kitchen
+  teacher_algo: dv
+  label_stored: 20
+  cpu: {n_timesteps: 20000, beta_learning_rate: 0.02, max_states: 10000, label_candidates: 20}
+kitchen-partial-scripted: *dv_taught_kitchen
+kitchen-mixed-scripted: *dv_taught_kitchen
 
 # Locomotion CPU profile: label a recorded random subset of 100,000 states (20k steps of batch 256
 # see each about 50 times) with 50 DQL candidates each.

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 import yaml
 
-from habi_zoo import DQL, HI
+from habi_zoo import DQL, DV, HI
 from habi_zoo.data.tasks import TASKS
 from habi_zoo.registry import RegistryError, load_registry, resolve, sha256_file
 from habi_zoo.resources import checkpoints_file
@@ -22,6 +22,7 @@ from tests.algos.dql.helpers import TINY, dict_dataset
 from tests.fake_hub import FakeHub
 
 NAME, REPO = "dql-maze2d-umaze", "habi-test/dql-maze2d-umaze"
+ALGOS = {"dql": DQL, "dv": DV, "hi": HI}
 
 
 @pytest.fixture()
@@ -139,6 +140,22 @@ def test_offline_with_warm_and_cold_cache(
     monkeypatch.setenv("HF_HUB_CACHE", str(tmp_path / "cold"))
     with pytest.raises(RegistryError, match=r"not in the local Hugging Face cache .* HF_HUB_OFFLINE"):
         DQL.load(NAME)
+
+
+@pytest.mark.parametrize(
+    "name", sorted(n for n, e in load_registry(checkpoints_file()).items() if e.status == "bundled")
+)
+def test_every_bundled_checkpoint_verifies_loads_and_acts_on_its_task(name: str) -> None:
+    entry = load_registry(checkpoints_file())[name]
+    path = resolve(name)  # checks the sha256 recorded in checkpoints.yaml
+    assert path.is_file() and sha256_file(path) == entry.sha256
+    model = ALGOS[entry.algo].load(name)
+    assert model.task_name == entry.task and model.dataset_id == entry.dataset_id
+    if entry.algo == "hi":
+        assert model.teacher_name == entry.teacher
+    model.observation_space.seed(0)
+    action, _ = model.predict(model.observation_space.sample(), deterministic=True)
+    assert model.action_space.contains(action.astype(model.action_space.dtype))
 
 
 def test_untrained_entry_explains_why_and_how() -> None:

@@ -25,6 +25,12 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--fps", type=int, default=30)
     parser.add_argument("--max-steps", type=int, help="stop each episode after this many steps")
     parser.add_argument("--no-render", action="store_true", help="no window even where a display exists")
+    parser.add_argument(
+        "--stochastic",
+        action="store_true",
+        help="fresh sampler noise at every decision, seeded with the episode's seed (default: deterministic, "
+        "the same noise at every call, so episodes from nearby starts look alike)",
+    )
     return parser
 
 
@@ -60,9 +66,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         for episode in range(args.episodes):
             obs, _ = env.reset(seed=args.seed + episode)
+            if args.stochastic:
+                model.set_random_seed(args.seed + episode)
             total, steps, done = 0.0, 0, False
             while not done:
-                action, _ = model.predict(obs, deterministic=True)
+                action, _ = model.predict(obs, deterministic=not args.stochastic)
                 obs, reward, terminated, truncated, info = env.step(action)
                 total += float(reward)
                 steps += 1

@@ -173,3 +173,18 @@ def test_bad_arguments_exit_2_with_a_clear_message(tmp_path: Path, args: tuple[s
     assert result.returncode == 2
     assert message in result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_enjoy_records_the_bundled_kitchen_habit_names_its_subtasks_and_samples_on_request(tmp_path: Path) -> None:
+    enjoyed = run(tmp_path, "enjoy", "hi-kitchen-partial-scripted", "--video", "kitchen.mp4", "--max-steps", "30")
+    assert enjoyed.returncode == 0, enjoyed.stderr
+    assert "over 30 steps; sub-tasks done:" in enjoyed.stdout
+    frames = iio.imread(tmp_path / "kitchen.mp4")
+    assert frames.shape[0] == 30 and frames.ndim == 4
+    assert np.abs(frames[0].astype(int) - frames[-1].astype(int)).sum() > 0  # the arm moved
+    sampled = run(
+        tmp_path, "enjoy", "hi-kitchen-partial-scripted", "--video", "s.mp4", "--max-steps", "30", "--stochastic"
+    )
+    assert sampled.returncode == 0, sampled.stderr
+    other = iio.imread(tmp_path / "s.mp4")
+    assert np.abs(other[-1].astype(int) - frames[-1].astype(int)).sum() > 0  # other noise, other motion

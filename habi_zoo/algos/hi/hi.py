@@ -35,9 +35,14 @@ from habi_zoo.algos.hi.onnx_kernel import OnnxHabit
 from habi_zoo.algos.hi.policies import HIPolicy
 from habi_zoo.common.base_class import OfflineAlgorithm
 
-# Batches up to this size decide in ONNX Runtime, larger ones with lean PyTorch ops (measured:
-# habi_zoo/algos/hi/onnx_kernel.py, benchmarks/hi_speed.py).
-ONNX_MAX_BATCH = 8
+# Batches up to this size decide in ONNX Runtime, larger ones with lean PyTorch ops. Measured
+# (benchmarks/hi_kernel_crossover.py): ONNX Runtime wins only for one observation; from two on the
+# PyTorch kernel is faster (B=2: 0.23 against 0.29 ms, B=8: 0.40 against 0.92 ms).
+ONNX_MAX_BATCH = 1
+# Up to this many observations draw their noise from the pre-drawn block of ``_noise`` (one slice
+# each call), larger batches with one torch.randn; it was the ONNX path's limit before, so every
+# deterministic decision keeps the noise, and with it the actions, it had then.
+SMALL_BATCH = 8
 NOISE_BLOCK = 256
 BATCH_PRECISIONS = {"float32": torch.float32, "bfloat16": torch.bfloat16}
 
@@ -333,7 +338,11 @@ class HI(OfflineAlgorithm):
         return self._onnx
 
     def _predict_normalized(self, obs: torch.Tensor, deterministic: bool) -> torch.Tensor:
-        noise = self._batch_noise(obs.shape[0], deterministic)
+        batch = obs.shape[0]
+        if batch <= SMALL_BATCH:
+            noise = torch.from_numpy(self._noise(batch, deterministic))
+        else:
+            noise = self._batch_noise(batch, deterministic)
         return self.kernel().decide_torch(obs.cpu(), noise, self.config.use_critic)
 
     def predict(

@@ -46,65 +46,346 @@ checkpoints:
   dql-hopper-medium:
     algo: dql
     task: hopper-medium
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/hopper/medium-v0
-    reason: its dataset comes from `habi-zoo datasets generate hopper-medium` (D4RL's procedure, about 1-3 h of one CPU core)
+    file: dql-hopper-medium.zip
+    sha256: 31bd5d93763b8c0feeda821dd38c8aea46407669bd644246384989252729a949
+    bundled_path: zoo/dql-hopper-medium.zip
+    budget:
+      gradient_steps: 15000
+      paper_gradient_steps: 2000000
+      profile: cpu
+      hidden_sizes:
+      - 256
+      - 256
+      - 256
+      batch_size: 256
+      eta: 1.0
+      seed: 0
+      train_wall_time_s: 975
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 16.742
+      normalized_score_se: 0.252
+      mean_return: 524.613
+      return_se: 8.213
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 706.4
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 50
+        selection: softmax
+        temperature: 1.0
+      dataset_id: habi-zoo/hopper/medium-v0
+      note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
+        on habi-zoo's regenerated hopper-medium data (D4RL's procedure, not D4RL's files)
   dql-hopper-medium-replay:
     algo: dql
     task: hopper-medium-replay
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/hopper/medium-replay-v0
-    reason: its dataset comes from `habi-zoo datasets generate hopper-medium-replay` (D4RL's procedure, about 1-3 h of one
-      CPU core)
+    file: dql-hopper-medium-replay.zip
+    sha256: 3715e2d61a0be08e56a2269a8577eea9d6c4409eeb84a1c169a17a0b62f0d5b9
+    bundled_path: zoo/dql-hopper-medium-replay.zip
+    budget:
+      gradient_steps: 15000
+      paper_gradient_steps: 2000000
+      profile: cpu
+      hidden_sizes:
+      - 256
+      - 256
+      - 256
+      batch_size: 256
+      eta: 1.0
+      seed: 0
+      train_wall_time_s: 1176
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 18.727
+      normalized_score_se: 0.05
+      mean_return: 589.226
+      return_se: 1.618
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 736.9
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 50
+        selection: softmax
+        temperature: 1.0
+      dataset_id: habi-zoo/hopper/medium-replay-v0
+      note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
+        on habi-zoo's regenerated hopper-medium-replay data (D4RL's procedure, not D4RL's files)
   dql-hopper-medium-expert:
     algo: dql
     task: hopper-medium-expert
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/hopper/medium-expert-v0
-    reason: its dataset comes from `habi-zoo datasets generate hopper-medium-expert` (D4RL's procedure, about 1-3 h of one
-      CPU core)
+    file: dql-hopper-medium-expert.zip
+    sha256: a0dcb05689f91a69b19cffa3f20945818011136df738593e54741b1ba57286d7
+    bundled_path: zoo/dql-hopper-medium-expert.zip
+    budget:
+      gradient_steps: 15000
+      paper_gradient_steps: 2000000
+      profile: cpu
+      hidden_sizes:
+      - 256
+      - 256
+      - 256
+      batch_size: 256
+      eta: 1.0
+      seed: 0
+      train_wall_time_s: 1578
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 0.967
+      normalized_score_se: 0.009
+      mean_return: 11.187
+      return_se: 0.295
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 523.9
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 50
+        selection: softmax
+        temperature: 1.0
+      dataset_id: habi-zoo/hopper/medium-expert-v0
+      note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
+        on habi-zoo's regenerated hopper-medium-expert data (D4RL's procedure, not D4RL's files)
   dql-halfcheetah-medium:
     algo: dql
     task: halfcheetah-medium
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/halfcheetah/medium-v0
-    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium` (D4RL's procedure, about 1-3 h of one CPU
-      core)
+    file: dql-halfcheetah-medium.zip
+    sha256: 31709730def51be5c3345ca70b9582e723ef04d36763f5b0a304814cbe460606
+    bundled_path: zoo/dql-halfcheetah-medium.zip
+    budget:
+      gradient_steps: 15000
+      paper_gradient_steps: 2000000
+      profile: cpu
+      hidden_sizes:
+      - 256
+      - 256
+      - 256
+      batch_size: 256
+      eta: 1.0
+      seed: 0
+      train_wall_time_s: 8287
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      train_wall_time_note: its first 7,500 steps ran niced beside two other jobs; the resumed 7,500 took 511 s (14.7 steps/s)
+    results:
+      normalized_score: 49.139
+      normalized_score_se: 0.078
+      mean_return: 5820.576
+      return_se: 9.622
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 711.5
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 50
+        selection: softmax
+        temperature: 1.0
+      dataset_id: habi-zoo/halfcheetah/medium-v0
+      note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
+        on habi-zoo's regenerated halfcheetah-medium data (D4RL's procedure, not D4RL's files)
   dql-halfcheetah-medium-replay:
     algo: dql
     task: halfcheetah-medium-replay
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/halfcheetah/medium-replay-v0
-    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium-replay` (D4RL's procedure, about 1-3 h of
-      one CPU core)
+    file: dql-halfcheetah-medium-replay.zip
+    sha256: 38287cf9b9a6c9faf76f4fb60612c265e0f0e32770c265581b2012271c5d180d
+    bundled_path: zoo/dql-halfcheetah-medium-replay.zip
+    budget:
+      gradient_steps: 15000
+      paper_gradient_steps: 2000000
+      profile: cpu
+      hidden_sizes:
+      - 256
+      - 256
+      - 256
+      batch_size: 256
+      eta: 1.0
+      seed: 0
+      train_wall_time_s: 1399
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 44.986
+      normalized_score_se: 0.314
+      mean_return: 5304.949
+      return_se: 38.955
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 533.9
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 50
+        selection: softmax
+        temperature: 1.0
+      dataset_id: habi-zoo/halfcheetah/medium-replay-v0
+      note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
+        on habi-zoo's regenerated halfcheetah-medium-replay data (D4RL's procedure, not D4RL's files)
   dql-halfcheetah-medium-expert:
     algo: dql
     task: halfcheetah-medium-expert
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/halfcheetah/medium-expert-v0
-    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium-expert` (D4RL's procedure, about 1-3 h of
-      one CPU core)
+    file: dql-halfcheetah-medium-expert.zip
+    sha256: 8515e0a27273b72c0a0bdff3d1d90e5f586403b93b93605cf9a2d5b495aa83ef
+    bundled_path: zoo/dql-halfcheetah-medium-expert.zip
+    budget:
+      gradient_steps: 15000
+      paper_gradient_steps: 2000000
+      profile: cpu
+      hidden_sizes:
+      - 256
+      - 256
+      - 256
+      batch_size: 256
+      eta: 1.0
+      seed: 0
+      train_wall_time_s: 1480
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 2.979
+      normalized_score_se: 0.229
+      mean_return: 89.646
+      return_se: 28.416
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 527.6
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 50
+        selection: softmax
+        temperature: 1.0
+      dataset_id: habi-zoo/halfcheetah/medium-expert-v0
+      note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
+        on habi-zoo's regenerated halfcheetah-medium-expert data (D4RL's procedure, not D4RL's files)
   dql-walker2d-medium:
     algo: dql
     task: walker2d-medium
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/walker2d/medium-v0
-    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium` (D4RL's procedure, about 1-3 h of one CPU
-      core)
+    file: dql-walker2d-medium.zip
+    sha256: 5d039d7c66e16ace4f10999a5abc6900d6820bf5a84e77fbc4e4226848bdccc1
+    bundled_path: zoo/dql-walker2d-medium.zip
+    budget:
+      gradient_steps: 15000
+      paper_gradient_steps: 2000000
+      profile: cpu
+      hidden_sizes:
+      - 256
+      - 256
+      - 256
+      batch_size: 256
+      eta: 1.0
+      seed: 0
+      train_wall_time_s: 1200
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 9.174
+      normalized_score_se: 0.15
+      mean_return: 422.791
+      return_se: 6.896
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 742.9
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 50
+        selection: softmax
+        temperature: 1.0
+      dataset_id: habi-zoo/walker2d/medium-v0
+      note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
+        on habi-zoo's regenerated walker2d-medium data (D4RL's procedure, not D4RL's files)
   dql-walker2d-medium-replay:
     algo: dql
     task: walker2d-medium-replay
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/walker2d/medium-replay-v0
-    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium-replay` (D4RL's procedure, about 1-3 h of one
-      CPU core)
+    file: dql-walker2d-medium-replay.zip
+    sha256: ff0bb385f55fb6fbc49893b91128378d5d253f33a2adb12291a1325e6ac1143f
+    bundled_path: zoo/dql-walker2d-medium-replay.zip
+    budget:
+      gradient_steps: 15000
+      paper_gradient_steps: 2000000
+      profile: cpu
+      hidden_sizes:
+      - 256
+      - 256
+      - 256
+      batch_size: 256
+      eta: 1.0
+      seed: 0
+      train_wall_time_s: 1092
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 11.148
+      normalized_score_se: 0.536
+      mean_return: 513.409
+      return_se: 24.607
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 681.3
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 50
+        selection: softmax
+        temperature: 1.0
+      dataset_id: habi-zoo/walker2d/medium-replay-v0
+      note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
+        on habi-zoo's regenerated walker2d-medium-replay data (D4RL's procedure, not D4RL's files)
   dql-walker2d-medium-expert:
     algo: dql
     task: walker2d-medium-expert
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/walker2d/medium-expert-v0
-    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium-expert` (D4RL's procedure, about 1-3 h of one
-      CPU core)
+    file: dql-walker2d-medium-expert.zip
+    sha256: 4847b807c6b651a0f8199e876a8d37a147ff812d81956ddd722adacda850fd3a
+    bundled_path: zoo/dql-walker2d-medium-expert.zip
+    budget:
+      gradient_steps: 15000
+      paper_gradient_steps: 2000000
+      profile: cpu
+      hidden_sizes:
+      - 256
+      - 256
+      - 256
+      batch_size: 256
+      eta: 1.0
+      seed: 0
+      train_wall_time_s: 1027
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 13.395
+      normalized_score_se: 0.609
+      mean_return: 616.553
+      return_se: 27.962
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 365.6
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 50
+        selection: softmax
+        temperature: 1.0
+      dataset_id: habi-zoo/walker2d/medium-expert-v0
+      note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
+        on habi-zoo's regenerated walker2d-medium-expert data (D4RL's procedure, not D4RL's files)
   dql-kitchen-complete:
     algo: dql
     task: kitchen-complete
@@ -600,74 +881,471 @@ checkpoints:
   hi-hopper-medium:
     algo: hi
     task: hopper-medium
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/hopper/medium-v0
     teacher: dql-hopper-medium
-    reason: its dataset comes from `habi-zoo datasets generate hopper-medium` (D4RL's procedure, about 1-3 h of one CPU core)
+    file: hi-hopper-medium.zip
+    sha256: 70035d8d03c095ad4030ec2151526fcca708a2b0607c3aaf582088b5f362b199
+    bundled_path: zoo/hi-hopper-medium.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 100000
+      teacher_candidates: 50
+      stored_candidates: 10
+      latent_dim: 256
+      hidden_size: 256
+      seed: 0
+      train_wall_time_s: 578
+      labeling_wall_time_s: 218
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 16.422
+      normalized_score_se: 0.589
+      mean_return: 514.195
+      return_se: 19.163
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 6753.2
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/hopper/medium-v0
+      without_critic:
+        normalized_score: 17.151
+        normalized_score_se: 0.56
+        mean_return: 537.909
+        return_se: 18.212
+        success_rate: null
+        episodes: 100
+        decisions_per_second: 1424.8
+        seed: 0
+        n_envs: 10
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/hopper/medium-v0
+      note: habitized from dql-hopper-medium; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes
+        100 --n-envs 10 on habi-zoo's regenerated hopper-medium data
   hi-hopper-medium-replay:
     algo: hi
     task: hopper-medium-replay
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/hopper/medium-replay-v0
     teacher: dql-hopper-medium-replay
-    reason: its dataset comes from `habi-zoo datasets generate hopper-medium-replay` (D4RL's procedure, about 1-3 h of one
-      CPU core)
+    file: hi-hopper-medium-replay.zip
+    sha256: 6dec2873c51b9e6ff99d0b6796aaacb9a7570ebd1a7d3d0a7c89e094d2fd2203
+    bundled_path: zoo/hi-hopper-medium-replay.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 100000
+      teacher_candidates: 50
+      stored_candidates: 10
+      latent_dim: 256
+      hidden_size: 256
+      seed: 0
+      train_wall_time_s: 800
+      labeling_wall_time_s: 278
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 17.955
+      normalized_score_se: 0.153
+      mean_return: 564.095
+      return_se: 4.978
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 8639.5
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/hopper/medium-replay-v0
+      without_critic:
+        normalized_score: 18.099
+        normalized_score_se: 0.233
+        mean_return: 568.78
+        return_se: 7.567
+        success_rate: null
+        episodes: 100
+        decisions_per_second: 1528.7
+        seed: 0
+        n_envs: 10
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/hopper/medium-replay-v0
+      note: habitized from dql-hopper-medium-replay; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes
+        100 --n-envs 10 on habi-zoo's regenerated hopper-medium-replay data
   hi-hopper-medium-expert:
     algo: hi
     task: hopper-medium-expert
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/hopper/medium-expert-v0
     teacher: dql-hopper-medium-expert
-    reason: its dataset comes from `habi-zoo datasets generate hopper-medium-expert` (D4RL's procedure, about 1-3 h of one
-      CPU core)
+    file: hi-hopper-medium-expert.zip
+    sha256: 09b1f5d71ace810307fbff89f5aa9e38a6720589e17c07bc9a03f829b29130c3
+    bundled_path: zoo/hi-hopper-medium-expert.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 100000
+      teacher_candidates: 50
+      stored_candidates: 10
+      latent_dim: 256
+      hidden_size: 256
+      seed: 0
+      train_wall_time_s: 664
+      labeling_wall_time_s: 316
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 0.912
+      normalized_score_se: 0.004
+      mean_return: 9.422
+      return_se: 0.115
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 6934.0
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/hopper/medium-expert-v0
+      without_critic:
+        normalized_score: 0.924
+        normalized_score_se: 0.007
+        mean_return: 9.791
+        return_se: 0.216
+        success_rate: null
+        episodes: 100
+        decisions_per_second: 8658.6
+        seed: 0
+        n_envs: 10
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/hopper/medium-expert-v0
+      note: habitized from dql-hopper-medium-expert; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes
+        100 --n-envs 10 on habi-zoo's regenerated hopper-medium-expert data
   hi-halfcheetah-medium:
     algo: hi
     task: halfcheetah-medium
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/halfcheetah/medium-v0
     teacher: dql-halfcheetah-medium
-    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium` (D4RL's procedure, about 1-3 h of one CPU
-      core)
+    file: hi-halfcheetah-medium.zip
+    sha256: 505b71edc5ebe43173018c4a4b5b9772e38d521be4807ddc82471bed7e5aba66
+    bundled_path: zoo/hi-halfcheetah-medium.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 100000
+      teacher_candidates: 50
+      stored_candidates: 10
+      latent_dim: 256
+      hidden_size: 256
+      seed: 0
+      train_wall_time_s: 473
+      labeling_wall_time_s: 201
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 48.985
+      normalized_score_se: 0.089
+      mean_return: 5801.458
+      return_se: 10.992
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 12497.2
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/halfcheetah/medium-v0
+      without_critic:
+        normalized_score: 48.907
+        normalized_score_se: 0.087
+        mean_return: 5791.687
+        return_se: 10.74
+        success_rate: null
+        episodes: 100
+        decisions_per_second: 1798.9
+        seed: 0
+        n_envs: 10
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/halfcheetah/medium-v0
+      note: habitized from dql-halfcheetah-medium; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes
+        100 --n-envs 10 on habi-zoo's regenerated halfcheetah-medium data
   hi-halfcheetah-medium-replay:
     algo: hi
     task: halfcheetah-medium-replay
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/halfcheetah/medium-replay-v0
     teacher: dql-halfcheetah-medium-replay
-    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium-replay` (D4RL's procedure, about 1-3 h of
-      one CPU core)
+    file: hi-halfcheetah-medium-replay.zip
+    sha256: 9f09be64e857cc5eef893acfe324a2cb80685a4fe4336390726c556b98820f06
+    bundled_path: zoo/hi-halfcheetah-medium-replay.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 100000
+      teacher_candidates: 50
+      stored_candidates: 10
+      latent_dim: 256
+      hidden_size: 256
+      seed: 0
+      train_wall_time_s: 475
+      labeling_wall_time_s: 331
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 43.526
+      normalized_score_se: 0.088
+      mean_return: 5123.636
+      return_se: 10.918
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 13779.9
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/halfcheetah/medium-replay-v0
+      without_critic:
+        normalized_score: 43.208
+        normalized_score_se: 0.117
+        mean_return: 5084.138
+        return_se: 14.56
+        success_rate: null
+        episodes: 100
+        decisions_per_second: 30667.0
+        seed: 0
+        n_envs: 10
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/halfcheetah/medium-replay-v0
+      note: habitized from dql-halfcheetah-medium-replay; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval
+        --episodes 100 --n-envs 10 on habi-zoo's regenerated halfcheetah-medium-replay data
   hi-halfcheetah-medium-expert:
     algo: hi
     task: halfcheetah-medium-expert
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/halfcheetah/medium-expert-v0
     teacher: dql-halfcheetah-medium-expert
-    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium-expert` (D4RL's procedure, about 1-3 h of
-      one CPU core)
+    file: hi-halfcheetah-medium-expert.zip
+    sha256: 873a2b133959dcd799e49709f41ccdfa05688187b2f1f6fe3f16866096b067c6
+    bundled_path: zoo/hi-halfcheetah-medium-expert.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 100000
+      teacher_candidates: 50
+      stored_candidates: 10
+      latent_dim: 256
+      hidden_size: 256
+      seed: 0
+      train_wall_time_s: 410
+      labeling_wall_time_s: 199
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 2.421
+      normalized_score_se: 0.239
+      mean_return: 20.347
+      return_se: 29.654
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 13946.1
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/halfcheetah/medium-expert-v0
+      without_critic:
+        normalized_score: 2.024
+        normalized_score_se: 0.167
+        mean_return: -28.839
+        return_se: 20.736
+        success_rate: null
+        episodes: 100
+        decisions_per_second: 29311.6
+        seed: 0
+        n_envs: 10
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/halfcheetah/medium-expert-v0
+      note: habitized from dql-halfcheetah-medium-expert; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval
+        --episodes 100 --n-envs 10 on habi-zoo's regenerated halfcheetah-medium-expert data
   hi-walker2d-medium:
     algo: hi
     task: walker2d-medium
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/walker2d/medium-v0
     teacher: dql-walker2d-medium
-    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium` (D4RL's procedure, about 1-3 h of one CPU
-      core)
+    file: hi-walker2d-medium.zip
+    sha256: 1a26d2029caa0544fb6a08bbebf60b26df3772ab308d063fab9ce6b4bf64a468
+    bundled_path: zoo/hi-walker2d-medium.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 100000
+      teacher_candidates: 50
+      stored_candidates: 10
+      latent_dim: 256
+      hidden_size: 256
+      seed: 0
+      train_wall_time_s: 484
+      labeling_wall_time_s: 335
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 9.444
+      normalized_score_se: 0.145
+      mean_return: 435.178
+      return_se: 6.634
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 12054.1
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/walker2d/medium-v0
+      without_critic:
+        normalized_score: 10.084
+        normalized_score_se: 0.107
+        mean_return: 464.536
+        return_se: 4.897
+        success_rate: null
+        episodes: 100
+        decisions_per_second: 2217.2
+        seed: 0
+        n_envs: 10
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/walker2d/medium-v0
+      note: habitized from dql-walker2d-medium; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes
+        100 --n-envs 10 on habi-zoo's regenerated walker2d-medium data
   hi-walker2d-medium-replay:
     algo: hi
     task: walker2d-medium-replay
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/walker2d/medium-replay-v0
     teacher: dql-walker2d-medium-replay
-    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium-replay` (D4RL's procedure, about 1-3 h of one
-      CPU core)
+    file: hi-walker2d-medium-replay.zip
+    sha256: 48ae875271f88fffa07b27eac759a7ae3d1943b3efdfefb01a781e1afaec1150
+    bundled_path: zoo/hi-walker2d-medium-replay.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 100000
+      teacher_candidates: 50
+      stored_candidates: 10
+      latent_dim: 256
+      hidden_size: 256
+      seed: 0
+      train_wall_time_s: 431
+      labeling_wall_time_s: 184
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 11.05
+      normalized_score_se: 0.471
+      mean_return: 508.911
+      return_se: 21.631
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 11003.0
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/walker2d/medium-replay-v0
+      without_critic:
+        normalized_score: 6.304
+        normalized_score_se: 0.532
+        mean_return: 291.014
+        return_se: 24.404
+        success_rate: null
+        episodes: 100
+        decisions_per_second: 1249.0
+        seed: 0
+        n_envs: 10
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/walker2d/medium-replay-v0
+      note: habitized from dql-walker2d-medium-replay; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval
+        --episodes 100 --n-envs 10 on habi-zoo's regenerated walker2d-medium-replay data
   hi-walker2d-medium-expert:
     algo: hi
     task: walker2d-medium-expert
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/walker2d/medium-expert-v0
     teacher: dql-walker2d-medium-expert
-    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium-expert` (D4RL's procedure, about 1-3 h of one
-      CPU core)
+    file: hi-walker2d-medium-expert.zip
+    sha256: e58649865922913f9e6cdf0de9805d0ea8423a6b3105e625d1fae4dc2d842457
+    bundled_path: zoo/hi-walker2d-medium-expert.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 100000
+      teacher_candidates: 50
+      stored_candidates: 10
+      latent_dim: 256
+      hidden_size: 256
+      seed: 0
+      train_wall_time_s: 726
+      labeling_wall_time_s: 379
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 16.385
+      normalized_score_se: 0.477
+      mean_return: 753.816
+      return_se: 21.882
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 5735.0
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/walker2d/medium-expert-v0
+      without_critic:
+        normalized_score: 18.184
+        normalized_score_se: 0.81
+        mean_return: 836.399
+        return_se: 37.196
+        success_rate: null
+        episodes: 100
+        decisions_per_second: 1495.2
+        seed: 0
+        n_envs: 10
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/walker2d/medium-expert-v0
+      note: habitized from dql-walker2d-medium-expert; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval
+        --episodes 100 --n-envs 10 on habi-zoo's regenerated walker2d-medium-expert data
   hi-kitchen-complete:
     algo: hi
     task: kitchen-complete

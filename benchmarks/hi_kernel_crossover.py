@@ -47,9 +47,11 @@ def main() -> None:
     print("| batch | ONNX Runtime: ms per call | decisions/s | PyTorch kernel: ms per call | decisions/s | faster |")
     print("|---|---|---|---|---|---|")
     for batch in (int(b) for b in args.batches.split(",")):
-        obs = rng.standard_normal((batch, model.obs_dim)).astype(np.float32)
+        # observations in the data's range: ONNX takes them raw, the PyTorch kernel normalized
+        normalized = rng.standard_normal((batch, model.obs_dim)).astype(np.float32)
+        obs = (model.obs_normalizer.mean + model.obs_normalizer.std * normalized).astype(np.float32)
         noise = rng.standard_normal((batch, model.n_candidates, model.config.latent_dim)).astype(np.float32)
-        obs_t, noise_t = torch.from_numpy(obs), torch.from_numpy(noise)
+        obs_t, noise_t = torch.from_numpy(normalized), torch.from_numpy(noise)
 
         def run_torch() -> None:
             with torch.inference_mode():

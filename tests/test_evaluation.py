@@ -1,9 +1,13 @@
+import json
+
 import minari
 import numpy as np
 import pytest
 
+from habi_zoo import HI
 from habi_zoo.data.dataset import load_dataset
-from habi_zoo.evaluation import normalized_score, reference_scores
+from habi_zoo.evaluation import evaluate, normalized_score, reference_scores
+from habi_zoo.registry import resolve
 
 
 def test_normalized_score_is_100_times_minaris(umaze_small: str) -> None:
@@ -19,3 +23,17 @@ def test_reference_scores_bound_the_scale(umaze_small: str) -> None:
     lo, hi = reference_scores(umaze_small)
     assert normalized_score(umaze_small, lo) == pytest.approx(0.0)
     assert normalized_score(umaze_small, hi) == pytest.approx(100.0)
+
+
+def test_bundled_locomotion_habit_replays_its_recorded_episodes() -> None:
+    """hi-halfcheetah-medium on episodes 0-9 in 10 envs takes the very actions of its recorded
+    100-episode evaluation (zoo/evals), and runs: D4RL's halfcheetah references are -280.2 and
+    12135.0, random actions return about -300 per episode, the data's episodes about 5,000."""
+    name = "hi-halfcheetah-medium"
+    path = resolve(name)
+    recorded = json.loads((path.parent / "evals" / f"{name}.json").read_text())[0]
+    assert recorded["episodes"] == 100 and recorded["n_envs"] == 10 and recorded["deterministic"]
+    result = evaluate(HI.load(name), "halfcheetah-medium", episodes=10, n_envs=10)
+    assert result.action_digests == recorded["action_digests"][:10]
+    np.testing.assert_allclose(result.returns, recorded["returns"][:10], rtol=1e-6)
+    assert min(result.returns) > 3000.0

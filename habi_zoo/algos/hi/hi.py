@@ -35,13 +35,14 @@ from habi_zoo.algos.hi.onnx_kernel import OnnxHabit
 from habi_zoo.algos.hi.policies import HIPolicy
 from habi_zoo.common.base_class import OfflineAlgorithm
 
-# Batches up to this size decide in ONNX Runtime, larger ones with lean PyTorch ops. Measured
-# (benchmarks/hi_kernel_crossover.py): ONNX Runtime wins only for one observation; from two on the
-# PyTorch kernel is faster (B=2: 0.23 against 0.29 ms, B=8: 0.40 against 0.92 ms).
-ONNX_MAX_BATCH = 1
+# Batches up to this size decide in ONNX Runtime, larger ones with lean PyTorch ops. Measured with
+# benchmarks/hi_kernel_crossover.py (idle machine, one thread, maze2d, walker2d and kitchen
+# habits): ONNX Runtime 0.09-0.10 ms against 0.18-0.20 for one observation, 0.24-0.25 against
+# 0.29 for four; even at six; PyTorch 0.39-0.40 ms against 0.44-0.45 for eight.
+ONNX_MAX_BATCH = 4
 # Up to this many observations draw their noise from the pre-drawn block of ``_noise`` (one slice
-# each call), larger batches with one torch.randn; it was the ONNX path's limit before, so every
-# deterministic decision keeps the noise, and with it the actions, it had then.
+# each call), larger batches with one torch.randn. 8 was the ONNX path's limit before, so batches
+# of 5-8, now decided by PyTorch, keep the deterministic noise and with it the actions they had.
 SMALL_BATCH = 8
 NOISE_BLOCK = 256
 BATCH_PRECISIONS = {"float32": torch.float32, "bfloat16": torch.bfloat16}

@@ -109,9 +109,9 @@ def test_numpy_kernel_equals_the_torch_model() -> None:
     onnx = habit.onnx_habit()  # with the model's own normalization and action bounds inside
     small = np.concatenate([onnx(many[i : i + 4], noise_all[i : i + 4]) for i in range(0, 40, 4)])
     np.testing.assert_allclose(big, small, atol=1e-5)
-    # a small batch goes through PyTorch but keeps the deterministic noise the ONNX path had for it
-    four, _ = habit.predict({k: v[:4] for k, v in as_dict.items()}, deterministic=True)
-    np.testing.assert_allclose(four, onnx(many[:4], habit._noise(4, deterministic=True)), atol=1e-5)
+    # batches of 5-8 go through PyTorch but keep the deterministic noise the ONNX path had for them
+    seven, _ = habit.predict({k: v[:7] for k, v in as_dict.items()}, deterministic=True)
+    np.testing.assert_allclose(seven, onnx(many[:7], habit._noise(7, deterministic=True)), atol=1e-5)
 
 
 def test_bfloat16_batches_are_opt_in_close_and_saved(bandit_teacher: DQL, tmp_path: Path) -> None:

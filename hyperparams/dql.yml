@@ -44,10 +44,11 @@ maze2d-medium: *maze2d
 maze2d-large: *maze2d
 
 # Locomotion CPU profile: the paper's 3x256 nets, so that the teacher decides at the paper's cost
-# (the habit's speed-up is measured against it), and 15k steps (0.75% of the paper's 2M): 16-19
-# minutes a task here beside another job. At this budget halfcheetah learns (medium: 49.1 over 100
-# episodes) but hopper and walker2d fall early (10-20); eta 0.1, eta 0 and lr 1e-3 did no better in
-# 10-episode checks on walker2d-medium (docs/results.md, section locomotion), so eta stays the paper's.
+# (the habit's speed-up is measured against it), and 15k steps (0.75% of the paper's 2M): 16-26
+# minutes a task here, two or three jobs at once. At this budget halfcheetah medium and medium-replay
+# learn (49.1, 45.0 over 100 episodes), the other seven teachers score 1-19; eta 0.1, eta 0 and
+# lr 1e-3 did no better in 10-episode checks on walker2d-medium (docs/results.md, section
+# locomotion), so eta stays the paper's.
 halfcheetah-medium:
   grad_norm: 9.0
   cpu: &locomotion_cpu {n_timesteps: 15000}

@@ -571,63 +571,64 @@ checkpoints:
     task: hopper-medium
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-v0
-    reason: its dataset comes from `habi-zoo datasets generate hopper-medium` (D4RL's procedure, about 1-3 h of one CPU core)
+    reason: 'the paper habitizes DQL on locomotion, so the zoo''s hopper-medium pair is dql-hopper-medium and hi-hopper-medium; its dataset
+      comes from `habi-zoo datasets generate hopper-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-hopper-medium-replay:
     algo: dv
     task: hopper-medium-replay
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-replay-v0
-    reason: its dataset comes from `habi-zoo datasets generate hopper-medium-replay` (D4RL's procedure, about 1-3 h of one
-      CPU core)
+    reason: 'the paper habitizes DQL on locomotion, so the zoo''s hopper-medium-replay pair is dql-hopper-medium-replay and hi-hopper-medium-replay; its dataset
+      comes from `habi-zoo datasets generate hopper-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-hopper-medium-expert:
     algo: dv
     task: hopper-medium-expert
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-expert-v0
-    reason: its dataset comes from `habi-zoo datasets generate hopper-medium-expert` (D4RL's procedure, about 1-3 h of one
-      CPU core)
+    reason: 'the paper habitizes DQL on locomotion, so the zoo''s hopper-medium-expert pair is dql-hopper-medium-expert and hi-hopper-medium-expert; its dataset
+      comes from `habi-zoo datasets generate hopper-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-halfcheetah-medium:
     algo: dv
     task: halfcheetah-medium
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-v0
-    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium` (D4RL's procedure, about 1-3 h of one CPU
-      core)
+    reason: 'the paper habitizes DQL on locomotion, so the zoo''s halfcheetah-medium pair is dql-halfcheetah-medium and hi-halfcheetah-medium; its dataset
+      comes from `habi-zoo datasets generate halfcheetah-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-halfcheetah-medium-replay:
     algo: dv
     task: halfcheetah-medium-replay
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-replay-v0
-    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium-replay` (D4RL's procedure, about 1-3 h of
-      one CPU core)
+    reason: 'the paper habitizes DQL on locomotion, so the zoo''s halfcheetah-medium-replay pair is dql-halfcheetah-medium-replay and hi-halfcheetah-medium-replay; its dataset
+      comes from `habi-zoo datasets generate halfcheetah-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-halfcheetah-medium-expert:
     algo: dv
     task: halfcheetah-medium-expert
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-expert-v0
-    reason: its dataset comes from `habi-zoo datasets generate halfcheetah-medium-expert` (D4RL's procedure, about 1-3 h of
-      one CPU core)
+    reason: 'the paper habitizes DQL on locomotion, so the zoo''s halfcheetah-medium-expert pair is dql-halfcheetah-medium-expert and hi-halfcheetah-medium-expert; its dataset
+      comes from `habi-zoo datasets generate halfcheetah-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-walker2d-medium:
     algo: dv
     task: walker2d-medium
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-v0
-    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium` (D4RL's procedure, about 1-3 h of one CPU
-      core)
+    reason: 'the paper habitizes DQL on locomotion, so the zoo''s walker2d-medium pair is dql-walker2d-medium and hi-walker2d-medium; its dataset
+      comes from `habi-zoo datasets generate walker2d-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-walker2d-medium-replay:
     algo: dv
     task: walker2d-medium-replay
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-replay-v0
-    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium-replay` (D4RL's procedure, about 1-3 h of one
-      CPU core)
+    reason: 'the paper habitizes DQL on locomotion, so the zoo''s walker2d-medium-replay pair is dql-walker2d-medium-replay and hi-walker2d-medium-replay; its dataset
+      comes from `habi-zoo datasets generate walker2d-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-walker2d-medium-expert:
     algo: dv
     task: walker2d-medium-expert
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-expert-v0
-    reason: its dataset comes from `habi-zoo datasets generate walker2d-medium-expert` (D4RL's procedure, about 1-3 h of one
-      CPU core)
+    reason: 'the paper habitizes DQL on locomotion, so the zoo''s walker2d-medium-expert pair is dql-walker2d-medium-expert and hi-walker2d-medium-expert; its dataset
+      comes from `habi-zoo datasets generate walker2d-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
   dv-kitchen-complete:
     algo: dv
     task: kitchen-complete

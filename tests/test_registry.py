@@ -14,7 +14,8 @@ import numpy as np
 import pytest
 import yaml
 
-from habi_zoo import DQL, DV, HI
+from habi_zoo import DQL, HI
+from habi_zoo.algos import algorithms
 from habi_zoo.data.tasks import TASKS
 from habi_zoo.registry import RegistryError, load_registry, resolve, sha256_file
 from habi_zoo.resources import checkpoints_file
@@ -22,7 +23,6 @@ from tests.algos.dql.helpers import TINY, dict_dataset
 from tests.fake_hub import FakeHub
 
 NAME, REPO = "dql-maze2d-umaze", "habi-test/dql-maze2d-umaze"
-ALGOS = {"dql": DQL, "dv": DV, "hi": HI}
 
 
 @pytest.fixture()
@@ -149,7 +149,7 @@ def test_every_bundled_checkpoint_verifies_loads_and_acts_on_its_task(name: str)
     entry = load_registry(checkpoints_file())[name]
     path = resolve(name)  # checks the sha256 recorded in checkpoints.yaml
     assert path.is_file() and sha256_file(path) == entry.sha256
-    model = ALGOS[entry.algo].load(name)
+    model = algorithms()[entry.algo].load(name)
     assert model.task_name == entry.task and model.dataset_id == entry.dataset_id
     if entry.algo == "hi":
         assert model.teacher_name == entry.teacher

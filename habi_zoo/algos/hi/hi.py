@@ -293,8 +293,12 @@ class HI(OfflineAlgorithm):
         return noise
 
     def _batch_noise(self, batch: int, deterministic: bool) -> torch.Tensor:
-        """Noise for large batches from the torch generator: torch.randn draws 100 x 5 x 256 values in
-        0.34 ms here, NumPy in 1.2 ms. ``deterministic`` restarts the generator from the model's seed."""
+        """Noise (B, N, latent) for the PyTorch kernel: up to SMALL_BATCH observations slice the
+        block of :meth:`_noise`, larger batches draw from the torch generator (torch.randn draws
+        100 x 5 x 256 values in 0.34 ms here, NumPy in 1.2 ms). ``deterministic`` restarts the
+        generator from the model's seed."""
+        if batch <= SMALL_BATCH:
+            return torch.from_numpy(self._noise(batch, deterministic))
         generator = self._generator if self._generator.device.type == "cpu" else torch.Generator().manual_seed(0)
         if deterministic:
             generator.manual_seed(self._base_seed)
@@ -339,11 +343,7 @@ class HI(OfflineAlgorithm):
         return self._onnx
 
     def _predict_normalized(self, obs: torch.Tensor, deterministic: bool) -> torch.Tensor:
-        batch = obs.shape[0]
-        if batch <= SMALL_BATCH:
-            noise = torch.from_numpy(self._noise(batch, deterministic))
-        else:
-            noise = self._batch_noise(batch, deterministic)
+        noise = self._batch_noise(obs.shape[0], deterministic)
         return self.kernel().decide_torch(obs.cpu(), noise, self.config.use_critic)
 
     def predict(

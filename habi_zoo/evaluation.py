@@ -125,7 +125,7 @@ def evaluate(
         next_episode += 1
 
     if hasattr(model, "warm_up"):
-        model.warm_up()  # e.g. HI's ONNX export: a second that is not a decision
+        model.warm_up(len(envs))  # e.g. HI's ONNX exports: seconds that are not decisions
     try:
         for i in range(len(envs)):
             start(i)

@@ -243,9 +243,10 @@ class OfflineAlgorithm(BaseAlgorithm):
         """Inference settings saved in the checkpoint (e.g. the number of candidates)."""
         return {}
 
-    def warm_up(self) -> None:
-        """Build what the first ``predict`` would build (exported kernels, cached copies), drawing
-        no random numbers, so timing loops measure decisions only. A no-op unless overridden."""
+    def warm_up(self, max_batch: int = 1) -> None:
+        """Build what ``predict`` would build for batches of up to ``max_batch`` observations
+        (exported kernels, cached copies), drawing no random numbers, so timing loops measure
+        decisions only. A no-op unless overridden."""
 
     def _apply_sampler_settings(self, settings: dict[str, Any]) -> None:
         known = self._sampler_settings()

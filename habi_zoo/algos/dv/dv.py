@@ -203,7 +203,7 @@ class DV(OfflineAlgorithm):
         planner = self._bf16_planner
         return lambda x, t: planner(x.to(torch.bfloat16), t).float()
 
-    def warm_up(self) -> None:
+    def warm_up(self, max_batch: int = 1) -> None:
         self._inference_planner()
 
     def _sample_plans(self, obs: torch.Tensor, n: int) -> torch.Tensor:

@@ -31,19 +31,21 @@ from habi_zoo.algos.hi.labeling import (
     select_states,
     teacher_fingerprint,
 )
-from habi_zoo.algos.hi.onnx_kernel import OnnxHabit
+from habi_zoo.algos.hi.onnx_kernel import STATIC_MAX_BATCH, OnnxHabit
 from habi_zoo.algos.hi.policies import HIPolicy
 from habi_zoo.common.base_class import OfflineAlgorithm
 
-# Batches up to this size decide in ONNX Runtime, larger ones with lean PyTorch ops. Measured with
-# benchmarks/hi_kernel_crossover.py (idle machine, one thread, maze2d, walker2d and kitchen
-# habits): ONNX Runtime 0.09-0.10 ms against 0.18-0.20 for one observation, 0.24-0.25 against
-# 0.29 for four; even at six; PyTorch 0.39-0.40 ms against 0.44-0.45 for eight.
-ONNX_MAX_BATCH = 4
-# Up to this many observations draw their noise from the pre-drawn block of ``_noise`` (one slice
-# each call), larger batches with one torch.randn. 8 was the ONNX path's limit before, so batches
-# of 5-8, now decided by PyTorch, keep the deterministic noise and with it the actions they had.
+# Float32 decisions run in ONNX Runtime at every batch size (faster than the float32 PyTorch kernel
+# at each one measured, 1-256: benchmarks/hi_kernel_crossover.py). ``batch_precision="bfloat16"``
+# sends batches from this size on to the bfloat16 PyTorch kernel instead, where it overtakes ONNX
+# Runtime (maze2d habit: 1.22 against 1.19 ms at 40, 1.32 against 1.37 ms at 48).
+BFLOAT16_MIN_BATCH = 48
+# Up to this many observations stochastic noise is sliced from a pre-drawn block (one torch.randn
+# call costs 12-20 us inside a decision loop, a slice well under 1 us); larger batches draw theirs
+# with one torch.randn.
 SMALL_BATCH = 8
+# Deterministic noise is cached per shape; this many shapes at most.
+FIXED_NOISE_SHAPES = 16
 NOISE_BLOCK = 256
 BATCH_PRECISIONS = {"float32": torch.float32, "bfloat16": torch.bfloat16}
 
@@ -271,38 +273,31 @@ class HI(OfflineAlgorithm):
     # ---- inference --------------------------------------------------------------------------
 
     def _noise(self, batch: int, deterministic: bool = False) -> np.ndarray:
-        """Latent noise (B, N, latent) float32 for the ONNX kernel.
+        """Latent noise (B, N, latent) float32.
 
-        Random draws come NOISE_BLOCK decisions at a time from a torch generator (one draw call
-        costs 12-20 us inside a decision loop, a slice of a block well under 1 us; torch.randn
-        draws a block in 7 us per decision, NumPy in 18 us). ``deterministic`` returns the first
-        B decisions' worth of a seeded NumPy stream, cached per shape.
+        Random draws come from the model's noise generator: up to SMALL_BATCH observations slice
+        a block drawn NOISE_BLOCK decisions at a time, larger batches draw their own (torch.randn
+        draws 100 x 5 x 256 values in 0.34 ms here, NumPy in 1.2 ms). ``deterministic`` returns
+        the first B decisions' worth of a seeded NumPy stream, cached per shape, so that the same
+        observations always get the same actions.
         """
         shape = (self.n_candidates, self.config.latent_dim)
         if deterministic:
             key = (batch, *shape)
             if key not in self._fixed_noise:
+                if len(self._fixed_noise) >= FIXED_NOISE_SHAPES:
+                    del self._fixed_noise[next(iter(self._fixed_noise))]  # the oldest
                 self._fixed_noise[key] = np.random.default_rng(self._base_seed).standard_normal(key, dtype=np.float32)
             return self._fixed_noise[key]
+        if batch > SMALL_BATCH:
+            return torch.randn((batch, *shape), generator=self._noise_rng).numpy()
         if self._noise_block.shape[1:] != shape or self._noise_used + batch > self._noise_block.shape[0]:
             rest = self._noise_block[self._noise_used :] if self._noise_block.shape[1:] == shape else None
-            fresh = torch.randn((max(NOISE_BLOCK, batch), *shape), generator=self._noise_rng).numpy()
+            fresh = torch.randn((NOISE_BLOCK, *shape), generator=self._noise_rng).numpy()
             self._noise_block, self._noise_used = (fresh if rest is None else np.concatenate([rest, fresh])), 0
         noise = self._noise_block[self._noise_used : self._noise_used + batch]
         self._noise_used += batch
         return noise
-
-    def _batch_noise(self, batch: int, deterministic: bool) -> torch.Tensor:
-        """Noise (B, N, latent) for the PyTorch kernel: up to SMALL_BATCH observations slice the
-        block of :meth:`_noise`, larger batches draw from the torch generator (torch.randn draws
-        100 x 5 x 256 values in 0.34 ms here, NumPy in 1.2 ms). ``deterministic`` restarts the
-        generator from the model's seed."""
-        if batch <= SMALL_BATCH:
-            return torch.from_numpy(self._noise(batch, deterministic))
-        generator = self._generator if self._generator.device.type == "cpu" else torch.Generator().manual_seed(0)
-        if deterministic:
-            generator.manual_seed(self._base_seed)
-        return torch.randn((batch, self.n_candidates, self.config.latent_dim), generator=generator)
 
     def set_random_seed(self, seed: int | None = None) -> None:
         super().set_random_seed(seed)
@@ -313,9 +308,10 @@ class HI(OfflineAlgorithm):
 
     @property
     def batch_precision(self) -> str:
-        """Precision of batches above ONNX_MAX_BATCH: "float32" (default, decides exactly as the
-        PyTorch model) or "bfloat16" (faster on CPUs with AMX; near-tied candidates may be chosen
-        differently). Single observations always decide in float32 through ONNX Runtime."""
+        """Precision of batches of BFLOAT16_MIN_BATCH observations or more: "float32" (default,
+        ONNX Runtime, decides as the PyTorch model does) or "bfloat16" (a PyTorch kernel, faster
+        for large batches on CPUs with AMX; near-tied candidates may be chosen differently).
+        Smaller batches always decide in float32."""
         return self._batch_precision
 
     @batch_precision.setter
@@ -325,8 +321,8 @@ class HI(OfflineAlgorithm):
         self._batch_precision = value
 
     def kernel(self) -> HabitKernel:
-        """The batch decision kernel, rebuilt when the weights (after training or loading) or
-        ``batch_precision`` have changed."""
+        """The PyTorch decision kernel of ``batch_precision="bfloat16"``, rebuilt when the weights
+        (after training or loading) or ``batch_precision`` have changed."""
         key = (self.num_timesteps, self.batch_precision)
         if self._kernel is None or self._kernel_key != key:
             self._kernel = HabitKernel(self.policy, BATCH_PRECISIONS[self.batch_precision])
@@ -334,7 +330,7 @@ class HI(OfflineAlgorithm):
         return self._kernel
 
     def onnx_habit(self) -> OnnxHabit:
-        """The ONNX Runtime kernel, re-exported when the weights or ``use_critic`` changed."""
+        """The float32 ONNX Runtime kernel, re-exported when the weights or ``use_critic`` changed."""
         key = (self.num_timesteps, self.config.use_critic)
         if self._onnx is None or self._onnx_key != key:
             scaling = (self.obs_normalizer.mean, self.obs_normalizer.std, self._act_low, self._act_high)
@@ -343,15 +339,17 @@ class HI(OfflineAlgorithm):
         return self._onnx
 
     def _predict_normalized(self, obs: torch.Tensor, deterministic: bool) -> torch.Tensor:
-        noise = self._batch_noise(obs.shape[0], deterministic)
+        noise = torch.from_numpy(self._noise(obs.shape[0], deterministic))
         return self.kernel().decide_torch(obs.cpu(), noise, self.config.use_critic)
 
     def predict(
         self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
     ) -> tuple[np.ndarray, Any]:
-        """As :meth:`OfflineAlgorithm.predict`; up to ONNX_MAX_BATCH observations decide in ONNX Runtime."""
+        """As :meth:`OfflineAlgorithm.predict`: float32 decisions in ONNX Runtime, large batches in
+        bfloat16 PyTorch with ``batch_precision="bfloat16"``."""
         batch, single = self.adapter.to_batch(observation)
-        if batch.shape[0] <= ONNX_MAX_BATCH:  # normalization, unscaling and clipping happen inside the graph
+        if self._batch_precision == "float32" or batch.shape[0] < BFLOAT16_MIN_BATCH:
+            # normalization, unscaling and clipping happen inside the graph
             actions = self.onnx_habit()(batch, self._noise(batch.shape[0], deterministic))
         else:
             normalized = (batch - self.obs_normalizer.mean) / self.obs_normalizer.std
@@ -363,11 +361,18 @@ class HI(OfflineAlgorithm):
             actions = actions.reshape(-1, *self.action_space.shape)
         return (actions[0] if single else actions), state
 
-    def warm_up(self) -> None:
-        """Export the one-observation ONNX graph and build the batch kernel now, not on the first decision."""
-        zeros = np.zeros((1, self.obs_dim), np.float32)
-        self.onnx_habit()(zeros, np.zeros((1, self.n_candidates, self.config.latent_dim), np.float32))
-        self.kernel()
+    def warm_up(self, max_batch: int = 1) -> None:
+        """Export the ONNX graphs of batches of 1 to ``max_batch`` observations (and build the
+        bfloat16 kernel if chosen) now, not on the first decisions (about 0.1 s per graph)."""
+        sizes = [*range(1, min(max_batch, STATIC_MAX_BATCH) + 1)]
+        if max_batch > STATIC_MAX_BATCH:
+            sizes.append(max_batch)  # the graph with a dynamic batch axis
+        for size in sizes:
+            if self._batch_precision == "float32" or size < BFLOAT16_MIN_BATCH:
+                zeros = np.zeros((size, self.obs_dim), np.float32)
+                self.onnx_habit()(zeros, np.zeros((size, self.n_candidates, self.config.latent_dim), np.float32))
+        if self._batch_precision != "float32":
+            self.kernel()
 
     def sample_actions(self, obs_batch: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
         """The habit's action distribution, shaped like a teacher's ``propose``: flat observations

@@ -1,14 +1,15 @@
-"""HI's batched decision kernel: the same prior -> decoder -> critic argmax as :class:`HIPolicy`, lean.
+"""HI's PyTorch decision kernel: the same prior -> decoder -> critic argmax as :class:`HIPolicy`, lean.
 
-For large batches PyTorch's GEMMs are the fastest path on this CPU; ``HabitKernel`` keeps one
-snapshot of the weights, rearranged so that
+It decides the large batches of ``batch_precision="bfloat16"`` (on CPUs with AMX, faster than
+float32 ONNX Runtime from about 48 observations on); float32 decisions go through ONNX Runtime
+(:mod:`habi_zoo.algos.hi.onnx_kernel`). ``HabitKernel`` keeps one snapshot of the weights,
+rearranged so that
 
 - the decoder's first layer and the critic's z-part are one fused 256 -> 512 GEMM,
 - the critic's action part is added separately (no concatenation),
 - Mish uses one exp (x n / (n + 2), n = e^x (e^x + 2)).
 
-Single observations go through ONNX Runtime instead (:mod:`habi_zoo.algos.hi.onnx_kernel`).
-Tests keep both equal to :func:`reference_decide` to 1e-5.
+In float32 a test keeps it, like the ONNX graph, equal to :func:`reference_decide` to 1e-5.
 """
 
 from __future__ import annotations
@@ -31,7 +32,7 @@ class HabitKernel:
     """A snapshot of an HIPolicy's weights that decides with lean PyTorch ops.
 
     ``dtype=torch.bfloat16`` keeps the weights and activations in bfloat16: on CPUs with AMX a
-    batch of 100 decides in 2.2 ms instead of 3.1 ms here, but the critic's argmax then picks a
+    batch of 100 decides in 2.0 ms instead of 3.1 ms in float32 (2.6 ms in ONNX Runtime) here, but the critic's argmax then picks a
     different candidate for about 10% of states (near-ties), so it is opt-in.
     """
 

@@ -1,10 +1,12 @@
-"""HI's single-observation decision kernel: the decision graph exported to ONNX Runtime.
+"""HI's float32 decision kernel: the decision graph exported to ONNX Runtime.
 
-Measured on this CPU for one observation (latent 256, N=5, one thread): ONNX Runtime 96-104 us,
-NumPy 149-163 us, lean PyTorch ops 170 us; for a batch of 100 the lean PyTorch kernel wins (3.1 ms
-against 4.5 ms). The graph is traced from the training modules themselves, as
-:func:`~habi_zoo.algos.hi.inference.reference_decide` uses them, so it computes what the PyTorch
-model does (a test keeps them equal to 1e-5). It is exported again only when the weights change.
+Measured on this CPU (latent 256, N=5, one thread, benchmarks/hi_kernel_crossover.py): one
+observation in 0.08 ms against 0.18 ms for lean PyTorch ops (:mod:`habi_zoo.algos.hi.inference`),
+a batch of 100 in 2.7 ms against 3.1 ms, and faster at every batch size in between, once Mish and
+Softplus are exported in forms that use ONNX Runtime's vectorized kernels. The graph is traced
+from the training modules themselves, as :func:`~habi_zoo.algos.hi.inference.reference_decide`
+uses them, so it computes what the PyTorch model does (a test keeps them equal to 1e-5). It is
+exported again only when the weights change.
 """
 
 from __future__ import annotations
@@ -24,6 +26,44 @@ from habi_zoo.algos.hi.policies import HIPolicy
 Scaling = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 
 
+class _ExportedMish(nn.Module):
+    """Mish as x n / (n + 2) with n = e^x (e^x + 2), which is x tanh(log(1 + e^x)) (x clamped to
+    20 inside e^x, where the ratio is already 1 in float32). ONNX Runtime's Softplus is scalar
+    and its Log slow; this form uses only vectorized kernels."""
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        e = torch.exp(torch.clamp(x, max=20.0))
+        n = e * (e + 2.0)
+        return x * (n / (n + 2.0))
+
+
+class _ExportedSoftplus(nn.Module):
+    """Softplus as relu(x) + log(1 + e^-|x|): vectorized kernels only, no overflow."""
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return torch.relu(x) + torch.log(1.0 + torch.exp(-torch.abs(x)))
+
+
+def export_form(module: nn.Module) -> nn.Module:
+    """The ONNX-friendly equivalent of an activation module (nn.Mish, nn.Softplus with its
+    defaults), or the module itself."""
+    if isinstance(module, nn.Mish):
+        return _ExportedMish()
+    if isinstance(module, nn.Softplus) and module.beta == 1.0 and module.threshold == 20.0:
+        return _ExportedSoftplus()
+    return module
+
+
+def _swap_activations(module: nn.Module) -> None:
+    """Replace every activation below ``module`` by its export form, in place."""
+    for name, child in module.named_children():
+        replacement = export_form(child)
+        if replacement is not child:
+            setattr(module, name, replacement)
+        else:
+            _swap_activations(child)
+
+
 class _DecisionGraph(nn.Module):
     """Raw observations -> decide -> action units, so one ``run()`` is the whole decision.
 
@@ -36,6 +76,7 @@ class _DecisionGraph(nn.Module):
 
     def __init__(self, policy: HIPolicy, use_critic: bool, scaling: Scaling) -> None:
         super().__init__()
+        _swap_activations(policy)
         self.policy, self.use_critic = policy, use_critic
         mean, std, low, high = (torch.as_tensor(np.asarray(value, np.float32)) for value in scaling)
         first = policy.prior.net[0]
@@ -59,14 +100,23 @@ class _DecisionGraph(nn.Module):
         return torch.minimum(torch.maximum(actions, self.act_low), self.act_high)
 
 
+# Up to this many observations a graph has static shapes, one per (B, N): ONNX Runtime then folds
+# every shape computation away, about 8 us per call less than a graph with a dynamic batch axis for
+# one observation. Larger batches share one graph per N (the difference is then within the
+# noise: 0.322 ms static against 0.326 ms dynamic at 10), so a new batch size costs no export.
+STATIC_MAX_BATCH = 8
+# Bound arrays kept for this many batch sizes above STATIC_MAX_BATCH (a few MB at most).
+DYNAMIC_BINDINGS = 8
+
+
 class OnnxHabit:
     """Raw flat obs (B, obs_dim) float32 and noise (B, N, latent) float32 -> actions in action units (B, act_dim).
 
-    ``scaling`` = (obs mean, obs std, action low, action high), each a 1-d array. One graph per
-    (B, N), exported on first use (about 0.5 s): with static shapes ONNX Runtime folds every
-    shape computation away (48 nodes instead of 63, about 8 us less per decision than one graph
-    with dynamic axes; 44 with the folds of ``_DecisionGraph``). The bound arrays are reused, so
-    one instance must not decide from several threads at once.
+    ``scaling`` = (obs mean, obs std, action low, action high), each a 1-d array. Graphs are
+    exported on first use of a shape (about 0.5 s each): one per (B, N) up to STATIC_MAX_BATCH
+    observations, one per N with a dynamic batch axis above. Inputs and output are bound to
+    preallocated arrays, reused across calls, so one instance must not decide from several
+    threads at once.
     """
 
     def __init__(self, policy: HIPolicy, use_critic: bool, obs_dim: int, latent_dim: int, scaling: Scaling) -> None:
@@ -74,10 +124,12 @@ class OnnxHabit:
         self.obs_dim, self.latent_dim = obs_dim, latent_dim
         self.act_dim = int(np.asarray(scaling[2]).shape[0])
         self._bound: dict[tuple[int, int], _BoundGraph] = {}
+        self._dynamic: dict[int, ort.InferenceSession] = {}
 
-    def _session(self, batch: int, n: int) -> ort.InferenceSession:
+    def _session(self, batch: int, n: int, dynamic_batch: bool) -> ort.InferenceSession:
         buffer = io.BytesIO()
         example = (torch.zeros(batch, self.obs_dim), torch.zeros(batch, n, self.latent_dim))
+        axes = {"obs": {0: "batch"}, "noise": {0: "batch"}, "action": {0: "batch"}} if dynamic_batch else None
         with warnings.catch_warnings(), torch.no_grad():
             warnings.simplefilter("ignore")  # tracer notes about shape-dependent branches
             torch.onnx.export(
@@ -86,6 +138,7 @@ class OnnxHabit:
                 buffer,  # type: ignore[arg-type]
                 input_names=["obs", "noise"],
                 output_names=["action"],
+                dynamic_axes=axes,
                 opset_version=18,
                 dynamo=False,
             )
@@ -95,15 +148,25 @@ class OnnxHabit:
         options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
         return ort.InferenceSession(buffer.getvalue(), options, providers=["CPUExecutionProvider"])
 
+    def _bind(self, batch: int, n: int) -> _BoundGraph:
+        if batch <= STATIC_MAX_BATCH:
+            session = self._session(batch, n, dynamic_batch=False)
+        else:
+            if n not in self._dynamic:
+                self._dynamic[n] = self._session(STATIC_MAX_BATCH + 1, n, dynamic_batch=True)
+            session = self._dynamic[n]
+            dynamic = [shape for shape in self._bound if shape[0] > STATIC_MAX_BATCH]
+            if len(dynamic) >= DYNAMIC_BINDINGS:
+                del self._bound[dynamic[0]]  # the oldest
+        graph = _BoundGraph(session, (batch, self.obs_dim), (batch, n, self.latent_dim), self.act_dim)
+        self._bound[(batch, n)] = graph
+        return graph
+
     def __call__(self, obs: np.ndarray, noise: np.ndarray) -> np.ndarray:
-        # Per shape, inputs and output bound once to preallocated arrays: copying into them costs
+        # Inputs and output bound once per shape to preallocated arrays: copying into them costs
         # about 5 us less per decision than binding fresh arrays, and 8 us less than session.run.
-        shape = (obs.shape[0], noise.shape[1])
-        if shape not in self._bound:
-            batch, n = shape
-            session = self._session(batch, n)
-            self._bound[shape] = _BoundGraph(session, (batch, self.obs_dim), (batch, n, self.latent_dim), self.act_dim)
-        graph = self._bound[shape]
+        batch, n = obs.shape[0], noise.shape[1]
+        graph = self._bound.get((batch, n)) or self._bind(batch, n)
         graph.obs[...] = obs
         graph.noise[...] = noise
         graph.session.run_with_iobinding(graph.binding)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import torch
-import torch.nn.functional as F
 from torch import nn
 
 from habi_zoo.nn.mlp import build_mlp
@@ -21,12 +20,13 @@ class Gaussian(nn.Module):
     def __init__(self, in_dim: int, hidden: int, latent: int, sigma_min: float) -> None:
         super().__init__()
         self.net = build_mlp(in_dim, [hidden, hidden], 2 * latent, "mish")
+        self.softplus = nn.Softplus()  # a module, so that the ONNX export can swap it
         self.latent = latent
         self.sigma_min = sigma_min
 
     def forward(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         out = self.net(x)
-        return out[..., : self.latent], F.softplus(out[..., self.latent :]) + self.sigma_min
+        return out[..., : self.latent], self.softplus(out[..., self.latent :]) + self.sigma_min
 
 
 class LatentCritic(nn.Module):

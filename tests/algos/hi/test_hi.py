@@ -10,7 +10,7 @@ from stable_baselines3.common.logger import configure
 
 from habi_zoo import DQL, DV, HI
 from habi_zoo.algos.hi.inference import HabitKernel, reference_decide
-from habi_zoo.algos.hi.onnx_kernel import OnnxHabit
+from habi_zoo.algos.hi.onnx_kernel import DYNAMIC_BINDINGS, STATIC_MAX_BATCH, OnnxHabit, export_form
 from habi_zoo.envs import make_env
 from habi_zoo.registry import RegistryError
 from tests.algos.dql.helpers import PEAK, bandit_dataset, dict_dataset
@@ -101,17 +101,30 @@ def test_numpy_kernel_equals_the_torch_model() -> None:
             np.testing.assert_allclose(onnx(obs, noise[:, :1]), first_only.numpy(), atol=1e-5)
             torch_result = kernel.decide_torch(torch.from_numpy(obs), torch.from_numpy(noise), use_critic).numpy()
             np.testing.assert_allclose(torch_result, expected, atol=1e-5)
-    # predict() picks ONNX Runtime for small batches and PyTorch for large ones: the same decisions
+    # predict(): float32 decisions in ONNX Runtime at every batch size (static graphs up to
+    # STATIC_MAX_BATCH, one graph with a dynamic batch axis above), the modules' own decisions
     many = np.random.default_rng(2).normal(size=(40, 5)).astype(np.float32)
-    as_dict = {"observation": many[:, :3], "desired_goal": many[:, 3:]}
-    big, _ = habit.predict(as_dict, deterministic=True)
-    noise_all = habit._batch_noise(40, deterministic=True).numpy()
-    onnx = habit.onnx_habit()  # with the model's own normalization and action bounds inside
-    small = np.concatenate([onnx(many[i : i + 4], noise_all[i : i + 4]) for i in range(0, 40, 4)])
-    np.testing.assert_allclose(big, small, atol=1e-5)
-    # batches of 5-8 go through PyTorch but keep the deterministic noise the ONNX path had for them
-    seven, _ = habit.predict({k: v[:7] for k, v in as_dict.items()}, deterministic=True)
-    np.testing.assert_allclose(seven, onnx(many[:7], habit._noise(7, deterministic=True)), atol=1e-5)
+    for size in (1, 7, 9, 40):
+        as_dict = {"observation": many[:size, :3], "desired_goal": many[:size, 3:]}
+        actions, _ = habit.predict(as_dict, deterministic=True)
+        normalized = torch.from_numpy(habit.obs_normalizer.normalize(many[:size]).astype(np.float32))
+        noise_used = torch.from_numpy(habit._noise(size, deterministic=True))
+        with torch.inference_mode():
+            scaled = reference_decide(habit.policy, normalized, noise_used, True).numpy()
+        np.testing.assert_allclose(actions, habit.unscale_action(scaled), atol=1e-5)
+    for size in range(9, 9 + 2 * DYNAMIC_BINDINGS):  # many batch sizes: one dynamic graph, bounded bindings
+        habit.predict({"observation": many[:size, :3], "desired_goal": many[:size, 3:]})
+    assert len(habit.onnx_habit()._dynamic) == 1
+    assert sum(batch > STATIC_MAX_BATCH for batch, _ in habit.onnx_habit()._bound) == DYNAMIC_BINDINGS
+
+
+def test_exported_activations_equal_torchs_without_overflow() -> None:
+    x = torch.cat([torch.linspace(-30.0, 30.0, 20001), torch.tensor([-1e4, -100.0, 88.0, 89.0, 100.0, 1e4])])
+    mish, softplus = export_form(torch.nn.Mish()), export_form(torch.nn.Softplus())
+    torch.testing.assert_close(mish(x), torch.nn.functional.mish(x), atol=1e-6, rtol=1e-6)
+    torch.testing.assert_close(softplus(x), torch.nn.functional.softplus(x), atol=1e-6, rtol=1e-6)
+    tanh = torch.nn.Tanh()
+    assert export_form(tanh) is tanh
 
 
 def test_bfloat16_batches_are_opt_in_close_and_saved(bandit_teacher: DQL, tmp_path: Path) -> None:

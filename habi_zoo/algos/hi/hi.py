@@ -278,8 +278,8 @@ class HI(OfflineAlgorithm):
         Random draws come from the model's noise generator: up to SMALL_BATCH observations slice
         a block drawn NOISE_BLOCK decisions at a time, larger batches draw their own (torch.randn
         draws 100 x 5 x 256 values in 0.34 ms here, NumPy in 1.2 ms). ``deterministic`` returns
-        the first B decisions' worth of a seeded NumPy stream, cached per shape, so that the same
-        observations always get the same actions.
+        a seeded draw (:meth:`_fixed_draw`), cached per shape, so that the same observations always
+        get the same actions.
         """
         shape = (self.n_candidates, self.config.latent_dim)
         if deterministic:
@@ -287,7 +287,7 @@ class HI(OfflineAlgorithm):
             if key not in self._fixed_noise:
                 if len(self._fixed_noise) >= FIXED_NOISE_SHAPES:
                     del self._fixed_noise[next(iter(self._fixed_noise))]  # the oldest
-                self._fixed_noise[key] = np.random.default_rng(self._base_seed).standard_normal(key, dtype=np.float32)
+                self._fixed_noise[key] = self._fixed_draw(key)
             return self._fixed_noise[key]
         if batch > SMALL_BATCH:
             return torch.randn((batch, *shape), generator=self._noise_rng).numpy()
@@ -298,6 +298,14 @@ class HI(OfflineAlgorithm):
         noise = self._noise_block[self._noise_used : self._noise_used + batch]
         self._noise_used += batch
         return noise
+
+    def _fixed_draw(self, shape: tuple[int, int, int]) -> np.ndarray:
+        """The deterministic noise of one shape: a NumPy stream up to SMALL_BATCH observations, the
+        first torch.randn draw of a generator seeded alike above (the sources of the releases
+        that the bundled evaluations were recorded with, so their frozen latents stay the same)."""
+        if shape[0] <= SMALL_BATCH:
+            return np.random.default_rng(self._base_seed).standard_normal(shape, dtype=np.float32)
+        return torch.randn(shape, generator=torch.Generator().manual_seed(self._base_seed)).numpy()
 
     def set_random_seed(self, seed: int | None = None) -> None:
         super().set_random_seed(seed)

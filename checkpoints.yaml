@@ -571,64 +571,70 @@ checkpoints:
     task: hopper-medium
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-v0
-    reason: 'the paper habitizes DQL on locomotion, so the zoo''s hopper-medium pair is dql-hopper-medium and hi-hopper-medium; its dataset
-      comes from `habi-zoo datasets generate hopper-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: the paper habitizes DQL on locomotion, so the zoo's hopper-medium pair is dql-hopper-medium and hi-hopper-medium;
+      its dataset comes from `habi-zoo datasets generate hopper-medium` (D4RL's procedure, about 1-3 h of one CPU core)
   dv-hopper-medium-replay:
     algo: dv
     task: hopper-medium-replay
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-replay-v0
-    reason: 'the paper habitizes DQL on locomotion, so the zoo''s hopper-medium-replay pair is dql-hopper-medium-replay and hi-hopper-medium-replay; its dataset
-      comes from `habi-zoo datasets generate hopper-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: the paper habitizes DQL on locomotion, so the zoo's hopper-medium-replay pair is dql-hopper-medium-replay and
+      hi-hopper-medium-replay; its dataset comes from `habi-zoo datasets generate hopper-medium-replay` (D4RL's procedure,
+      about 1-3 h of one CPU core)
   dv-hopper-medium-expert:
     algo: dv
     task: hopper-medium-expert
     status: not_trained
     dataset_id: habi-zoo/hopper/medium-expert-v0
-    reason: 'the paper habitizes DQL on locomotion, so the zoo''s hopper-medium-expert pair is dql-hopper-medium-expert and hi-hopper-medium-expert; its dataset
-      comes from `habi-zoo datasets generate hopper-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: the paper habitizes DQL on locomotion, so the zoo's hopper-medium-expert pair is dql-hopper-medium-expert and
+      hi-hopper-medium-expert; its dataset comes from `habi-zoo datasets generate hopper-medium-expert` (D4RL's procedure,
+      about 1-3 h of one CPU core)
   dv-halfcheetah-medium:
     algo: dv
     task: halfcheetah-medium
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-v0
-    reason: 'the paper habitizes DQL on locomotion, so the zoo''s halfcheetah-medium pair is dql-halfcheetah-medium and hi-halfcheetah-medium; its dataset
-      comes from `habi-zoo datasets generate halfcheetah-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: the paper habitizes DQL on locomotion, so the zoo's halfcheetah-medium pair is dql-halfcheetah-medium and hi-halfcheetah-medium;
+      its dataset comes from `habi-zoo datasets generate halfcheetah-medium` (D4RL's procedure, about 1-3 h of one CPU core)
   dv-halfcheetah-medium-replay:
     algo: dv
     task: halfcheetah-medium-replay
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-replay-v0
-    reason: 'the paper habitizes DQL on locomotion, so the zoo''s halfcheetah-medium-replay pair is dql-halfcheetah-medium-replay and hi-halfcheetah-medium-replay; its dataset
-      comes from `habi-zoo datasets generate halfcheetah-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: the paper habitizes DQL on locomotion, so the zoo's halfcheetah-medium-replay pair is dql-halfcheetah-medium-replay
+      and hi-halfcheetah-medium-replay; its dataset comes from `habi-zoo datasets generate halfcheetah-medium-replay` (D4RL's
+      procedure, about 1-3 h of one CPU core)
   dv-halfcheetah-medium-expert:
     algo: dv
     task: halfcheetah-medium-expert
     status: not_trained
     dataset_id: habi-zoo/halfcheetah/medium-expert-v0
-    reason: 'the paper habitizes DQL on locomotion, so the zoo''s halfcheetah-medium-expert pair is dql-halfcheetah-medium-expert and hi-halfcheetah-medium-expert; its dataset
-      comes from `habi-zoo datasets generate halfcheetah-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: the paper habitizes DQL on locomotion, so the zoo's halfcheetah-medium-expert pair is dql-halfcheetah-medium-expert
+      and hi-halfcheetah-medium-expert; its dataset comes from `habi-zoo datasets generate halfcheetah-medium-expert` (D4RL's
+      procedure, about 1-3 h of one CPU core)
   dv-walker2d-medium:
     algo: dv
     task: walker2d-medium
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-v0
-    reason: 'the paper habitizes DQL on locomotion, so the zoo''s walker2d-medium pair is dql-walker2d-medium and hi-walker2d-medium; its dataset
-      comes from `habi-zoo datasets generate walker2d-medium` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: the paper habitizes DQL on locomotion, so the zoo's walker2d-medium pair is dql-walker2d-medium and hi-walker2d-medium;
+      its dataset comes from `habi-zoo datasets generate walker2d-medium` (D4RL's procedure, about 1-3 h of one CPU core)
   dv-walker2d-medium-replay:
     algo: dv
     task: walker2d-medium-replay
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-replay-v0
-    reason: 'the paper habitizes DQL on locomotion, so the zoo''s walker2d-medium-replay pair is dql-walker2d-medium-replay and hi-walker2d-medium-replay; its dataset
-      comes from `habi-zoo datasets generate walker2d-medium-replay` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: the paper habitizes DQL on locomotion, so the zoo's walker2d-medium-replay pair is dql-walker2d-medium-replay
+      and hi-walker2d-medium-replay; its dataset comes from `habi-zoo datasets generate walker2d-medium-replay` (D4RL's procedure,
+      about 1-3 h of one CPU core)
   dv-walker2d-medium-expert:
     algo: dv
     task: walker2d-medium-expert
     status: not_trained
     dataset_id: habi-zoo/walker2d/medium-expert-v0
-    reason: 'the paper habitizes DQL on locomotion, so the zoo''s walker2d-medium-expert pair is dql-walker2d-medium-expert and hi-walker2d-medium-expert; its dataset
-      comes from `habi-zoo datasets generate walker2d-medium-expert` (D4RL''s procedure, about 1-3 h of one CPU core)'
+    reason: the paper habitizes DQL on locomotion, so the zoo's walker2d-medium-expert pair is dql-walker2d-medium-expert
+      and hi-walker2d-medium-expert; its dataset comes from `habi-zoo datasets generate walker2d-medium-expert` (D4RL's procedure,
+      about 1-3 h of one CPU core)
   dv-kitchen-complete:
     algo: dv
     task: kitchen-complete
@@ -789,7 +795,7 @@ checkpoints:
       return_se: 9.166
       success_rate: 0.98
       episodes: 100
-      decisions_per_second: 13310.5
+      decisions_per_second: 16272.3
       seed: 0
       n_envs: 10
       sampler:
@@ -803,7 +809,7 @@ checkpoints:
         return_se: 9.402
         success_rate: 0.59
         episodes: 100
-        decisions_per_second: 29064.8
+        decisions_per_second: 45710.4
         seed: 0
         n_envs: 10
         sampler:
@@ -831,13 +837,18 @@ checkpoints:
       seed: 0
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: -0.933
-      normalized_score_se: 1.584
-      mean_return: 11.77
-      return_se: 3.245
-      success_rate: 0.17
+      normalized_score: 1.855
+      normalized_score_se: 2.107
+      mean_return: 17.48
+      return_se: 4.316
+      success_rate: 0.21
       episodes: 100
-      decisions_per_second: 11520.8
+      decisions_per_second: 15633.4
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
       dataset_id: habi-zoo/pointmaze/umaze-v2
       without_critic:
         normalized_score: 2.119
@@ -846,7 +857,12 @@ checkpoints:
         return_se: 4.87
         success_rate: 0.21
         episodes: 100
-        decisions_per_second: 25144.3
+        decisions_per_second: 49498.5
+        seed: 0
+        n_envs: 10
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
         dataset_id: habi-zoo/pointmaze/umaze-v2
       note: CPU budget, habitized from the bundled dql-maze2d-umaze; evaluated with --episodes 100 --n-envs 10
   hi-maze2d-medium:
@@ -908,7 +924,7 @@ checkpoints:
       return_se: 19.163
       success_rate: null
       episodes: 100
-      decisions_per_second: 6753.2
+      decisions_per_second: 14983.6
       seed: 0
       n_envs: 10
       sampler:
@@ -922,7 +938,7 @@ checkpoints:
         return_se: 18.212
         success_rate: null
         episodes: 100
-        decisions_per_second: 1424.8
+        decisions_per_second: 47761.5
         seed: 0
         n_envs: 10
         sampler:
@@ -960,7 +976,7 @@ checkpoints:
       return_se: 4.978
       success_rate: null
       episodes: 100
-      decisions_per_second: 8639.5
+      decisions_per_second: 15408.5
       seed: 0
       n_envs: 10
       sampler:
@@ -974,7 +990,7 @@ checkpoints:
         return_se: 7.567
         success_rate: null
         episodes: 100
-        decisions_per_second: 1528.7
+        decisions_per_second: 43568.3
         seed: 0
         n_envs: 10
         sampler:
@@ -1012,7 +1028,7 @@ checkpoints:
       return_se: 0.115
       success_rate: null
       episodes: 100
-      decisions_per_second: 6934.0
+      decisions_per_second: 15750.0
       seed: 0
       n_envs: 10
       sampler:
@@ -1026,7 +1042,7 @@ checkpoints:
         return_se: 0.216
         success_rate: null
         episodes: 100
-        decisions_per_second: 8658.6
+        decisions_per_second: 41287.9
         seed: 0
         n_envs: 10
         sampler:
@@ -1058,13 +1074,13 @@ checkpoints:
       labeling_wall_time_s: 201
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 48.985
-      normalized_score_se: 0.089
-      mean_return: 5801.458
-      return_se: 10.992
+      normalized_score: 48.903
+      normalized_score_se: 0.108
+      mean_return: 5791.26
+      return_se: 13.444
       success_rate: null
       episodes: 100
-      decisions_per_second: 12497.2
+      decisions_per_second: 16734.5
       seed: 0
       n_envs: 10
       sampler:
@@ -1072,13 +1088,13 @@ checkpoints:
         batch_precision: float32
       dataset_id: habi-zoo/halfcheetah/medium-v0
       without_critic:
-        normalized_score: 48.907
+        normalized_score: 48.972
         normalized_score_se: 0.087
-        mean_return: 5791.687
-        return_se: 10.74
+        mean_return: 5799.82
+        return_se: 10.758
         success_rate: null
         episodes: 100
-        decisions_per_second: 1798.9
+        decisions_per_second: 39230.2
         seed: 0
         n_envs: 10
         sampler:
@@ -1110,13 +1126,13 @@ checkpoints:
       labeling_wall_time_s: 331
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 43.526
-      normalized_score_se: 0.088
-      mean_return: 5123.636
-      return_se: 10.918
+      normalized_score: 43.632
+      normalized_score_se: 0.086
+      mean_return: 5136.806
+      return_se: 10.697
       success_rate: null
       episodes: 100
-      decisions_per_second: 13779.9
+      decisions_per_second: 3823.9
       seed: 0
       n_envs: 10
       sampler:
@@ -1124,13 +1140,13 @@ checkpoints:
         batch_precision: float32
       dataset_id: habi-zoo/halfcheetah/medium-replay-v0
       without_critic:
-        normalized_score: 43.208
-        normalized_score_se: 0.117
-        mean_return: 5084.138
-        return_se: 14.56
+        normalized_score: 43.184
+        normalized_score_se: 0.128
+        mean_return: 5081.211
+        return_se: 15.904
         success_rate: null
         episodes: 100
-        decisions_per_second: 30667.0
+        decisions_per_second: 49819.2
         seed: 0
         n_envs: 10
         sampler:
@@ -1162,13 +1178,13 @@ checkpoints:
       labeling_wall_time_s: 199
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 2.421
-      normalized_score_se: 0.239
-      mean_return: 20.347
-      return_se: 29.654
+      normalized_score: 2.219
+      normalized_score_se: 0.159
+      mean_return: -4.735
+      return_se: 19.69
       success_rate: null
       episodes: 100
-      decisions_per_second: 13946.1
+      decisions_per_second: 17044.3
       seed: 0
       n_envs: 10
       sampler:
@@ -1176,13 +1192,13 @@ checkpoints:
         batch_precision: float32
       dataset_id: habi-zoo/halfcheetah/medium-expert-v0
       without_critic:
-        normalized_score: 2.024
-        normalized_score_se: 0.167
-        mean_return: -28.839
-        return_se: 20.736
+        normalized_score: 2.135
+        normalized_score_se: 0.183
+        mean_return: -15.149
+        return_se: 22.693
         success_rate: null
         episodes: 100
-        decisions_per_second: 29311.6
+        decisions_per_second: 49482.7
         seed: 0
         n_envs: 10
         sampler:
@@ -1214,13 +1230,13 @@ checkpoints:
       labeling_wall_time_s: 335
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 9.444
+      normalized_score: 9.422
       normalized_score_se: 0.145
-      mean_return: 435.178
-      return_se: 6.634
+      mean_return: 434.159
+      return_se: 6.642
       success_rate: null
       episodes: 100
-      decisions_per_second: 12054.1
+      decisions_per_second: 15504.7
       seed: 0
       n_envs: 10
       sampler:
@@ -1230,11 +1246,11 @@ checkpoints:
       without_critic:
         normalized_score: 10.084
         normalized_score_se: 0.107
-        mean_return: 464.536
-        return_se: 4.897
+        mean_return: 464.566
+        return_se: 4.898
         success_rate: null
         episodes: 100
-        decisions_per_second: 2217.2
+        decisions_per_second: 36191.3
         seed: 0
         n_envs: 10
         sampler:
@@ -1266,13 +1282,13 @@ checkpoints:
       labeling_wall_time_s: 184
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 11.05
-      normalized_score_se: 0.471
-      mean_return: 508.911
-      return_se: 21.631
+      normalized_score: 10.704
+      normalized_score_se: 0.414
+      mean_return: 492.993
+      return_se: 19.002
       success_rate: null
       episodes: 100
-      decisions_per_second: 11003.0
+      decisions_per_second: 15319.0
       seed: 0
       n_envs: 10
       sampler:
@@ -1280,13 +1296,13 @@ checkpoints:
         batch_precision: float32
       dataset_id: habi-zoo/walker2d/medium-replay-v0
       without_critic:
-        normalized_score: 6.304
-        normalized_score_se: 0.532
-        mean_return: 291.014
-        return_se: 24.404
+        normalized_score: 6.551
+        normalized_score_se: 0.545
+        mean_return: 302.381
+        return_se: 24.998
         success_rate: null
         episodes: 100
-        decisions_per_second: 1249.0
+        decisions_per_second: 36549.8
         seed: 0
         n_envs: 10
         sampler:
@@ -1318,13 +1334,13 @@ checkpoints:
       labeling_wall_time_s: 379
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 16.385
-      normalized_score_se: 0.477
-      mean_return: 753.816
-      return_se: 21.882
+      normalized_score: 17.349
+      normalized_score_se: 0.506
+      mean_return: 798.081
+      return_se: 23.238
       success_rate: null
       episodes: 100
-      decisions_per_second: 5735.0
+      decisions_per_second: 13361.3
       seed: 0
       n_envs: 10
       sampler:
@@ -1332,13 +1348,13 @@ checkpoints:
         batch_precision: float32
       dataset_id: habi-zoo/walker2d/medium-expert-v0
       without_critic:
-        normalized_score: 18.184
-        normalized_score_se: 0.81
-        mean_return: 836.399
-        return_se: 37.196
+        normalized_score: 17.878
+        normalized_score_se: 0.686
+        mean_return: 822.359
+        return_se: 31.486
         success_rate: null
         episodes: 100
-        decisions_per_second: 1495.2
+        decisions_per_second: 40057.7
         seed: 0
         n_envs: 10
         sampler:
@@ -1405,13 +1421,13 @@ checkpoints:
       labeling_wall_time_s: about 930 (DV teacher, 10 DDIM steps)
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 1.0
-      normalized_score_se: 0.49
-      mean_return: 0.04
-      return_se: 0.02
+      normalized_score: 0.5
+      normalized_score_se: 0.35
+      mean_return: 0.02
+      return_se: 0.014
       success_rate: null
       episodes: 100
-      decisions_per_second: 6545.5
+      decisions_per_second: 7495.6
       seed: 0
       n_envs: 10
       sampler:
@@ -1449,7 +1465,7 @@ checkpoints:
       return_se: 0.022
       success_rate: null
       episodes: 100
-      decisions_per_second: 6807.3
+      decisions_per_second: 7167.2
       seed: 0
       n_envs: 10
       sampler:

@@ -105,7 +105,8 @@ class _DecisionGraph(nn.Module):
 # one observation. Larger batches share one graph per N (the difference is then within the
 # noise: 0.322 ms static against 0.326 ms dynamic at 10), so a new batch size costs no export.
 STATIC_MAX_BATCH = 8
-# Bound arrays kept for this many batch sizes above STATIC_MAX_BATCH (a few MB at most).
+# Bound arrays kept for this many batch sizes above STATIC_MAX_BATCH (each holds its batch's inputs:
+# about 5 KB per observation at N=5, latent 256).
 DYNAMIC_BINDINGS = 8
 
 
@@ -113,10 +114,10 @@ class OnnxHabit:
     """Raw flat obs (B, obs_dim) float32 and noise (B, N, latent) float32 -> actions in action units (B, act_dim).
 
     ``scaling`` = (obs mean, obs std, action low, action high), each a 1-d array. Graphs are
-    exported on first use of a shape (about 0.5 s each): one per (B, N) up to STATIC_MAX_BATCH
-    observations, one per N with a dynamic batch axis above. Inputs and output are bound to
-    preallocated arrays, reused across calls, so one instance must not decide from several
-    threads at once.
+    exported on first use of a shape (about 0.1 s each, the first in a process about 1 s): one
+    per (B, N) up to STATIC_MAX_BATCH observations, one per N with a dynamic batch axis above.
+    Inputs and output are bound to preallocated arrays, reused across calls, so one instance must
+    not decide from several threads at once.
     """
 
     def __init__(self, policy: HIPolicy, use_critic: bool, obs_dim: int, latent_dim: int, scaling: Scaling) -> None:

@@ -36,13 +36,17 @@ checkpoints:
     task: maze2d-medium
     status: not_trained
     dataset_id: habi-zoo/pointmaze/medium-v2
-    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-medium`
+    reason: 'not trained yet: the 2026-12-15 session gave both cores to the DV teachers and their habits; `habi-zoo train
+      --algo dql --env maze2d-medium` (20,000 steps, about 12 minutes of one core at the CPU profile) on the dataset of `habi-zoo
+      datasets generate maze2d-medium`'
   dql-maze2d-large:
     algo: dql
     task: maze2d-large
     status: not_trained
     dataset_id: habi-zoo/pointmaze/large-v2
-    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-large`
+    reason: 'not trained yet: the 2026-12-15 session gave both cores to the DV teachers and their habits; `habi-zoo train
+      --algo dql --env maze2d-large` (20,000 steps, about 12 minutes of one core at the CPU profile) on the dataset of `habi-zoo
+      datasets generate maze2d-large`'
   dql-hopper-medium:
     algo: dql
     task: hopper-medium
@@ -868,33 +872,123 @@ checkpoints:
   hi-maze2d-medium:
     algo: hi
     task: maze2d-medium
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/pointmaze/medium-v2
     teacher: dv-maze2d-medium
-    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-medium`
+    file: hi-maze2d-medium.zip
+    sha256: b30d8c0df1b462cf1c44ecadfc4f20ac31cd512986ee910158d870428aa9f583
+    bundled_path: zoo/hi-maze2d-medium.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 20000
+      teacher_candidates: 20
+      stored_candidates: 20
+      latent_dim: 256
+      hidden_size: 256
+      seed: 0
+      train_wall_time_s: 474
+      labeling_wall_time_s: about 1640 (DV teacher, 10 plans x 10 DDIM steps, two jobs at once)
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 25.004
+      normalized_score_se: 5.864
+      mean_return: 104.21
+      return_se: 20.083
+      success_rate: 0.27
+      episodes: 100
+      decisions_per_second: 20826.8
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/pointmaze/medium-v2
+      without_critic:
+        normalized_score: 35.879
+        normalized_score_se: 6.554
+        mean_return: 141.45
+        return_se: 22.446
+        success_rate: 0.29
+        episodes: 100
+        decisions_per_second: 58373.5
+        seed: 0
+        n_envs: 10
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/pointmaze/medium-v2
+      note: CPU budget, habitized from the bundled dv-maze2d-medium (20,000 labeled states, 20 teacher candidates each); evaluated
+        with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/medium-v2 references
   hi-dql-maze2d-medium:
     algo: hi
     task: maze2d-medium
     status: not_trained
     dataset_id: habi-zoo/pointmaze/medium-v2
     teacher: dql-maze2d-medium
-    reason: not trained yet (HI habitized from the DQL teacher instead of DV); its dataset is regenerated with `habi-zoo datasets
-      generate maze2d-medium`
+    reason: 'not trained yet: HI habitized from dql-maze2d-medium, which is not trained yet; then `habi-zoo train --algo hi
+      --env maze2d-medium --teacher <dql checkpoint> --hp max_states=100000`'
   hi-maze2d-large:
     algo: hi
     task: maze2d-large
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/pointmaze/large-v2
     teacher: dv-maze2d-large
-    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-large`
+    file: hi-maze2d-large.zip
+    sha256: bd2ffecc37c5831e7f7470688e1d61f23d95656a5d94ffec21afd666e0d2246d
+    bundled_path: zoo/hi-maze2d-large.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 20000
+      teacher_candidates: 20
+      stored_candidates: 20
+      latent_dim: 256
+      hidden_size: 256
+      seed: 0
+      train_wall_time_s: 477
+      labeling_wall_time_s: about 1630 (DV teacher, 10 plans x 10 DDIM steps, two jobs at once)
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+    results:
+      normalized_score: 22.272
+      normalized_score_se: 5.189
+      mean_return: 105.0
+      return_se: 23.805
+      success_rate: 0.19
+      episodes: 100
+      decisions_per_second: 21304.0
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/pointmaze/large-v2
+      without_critic:
+        normalized_score: 7.72
+        normalized_score_se: 3.333
+        mean_return: 38.24
+        return_se: 15.29
+        success_rate: 0.06
+        episodes: 100
+        decisions_per_second: 64787.9
+        seed: 0
+        n_envs: 10
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/pointmaze/large-v2
+      note: CPU budget, habitized from the bundled dv-maze2d-large (20,000 labeled states, 20 teacher candidates each); evaluated
+        with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/large-v2 references
   hi-dql-maze2d-large:
     algo: hi
     task: maze2d-large
     status: not_trained
     dataset_id: habi-zoo/pointmaze/large-v2
     teacher: dql-maze2d-large
-    reason: not trained yet (HI habitized from the DQL teacher instead of DV); its dataset is regenerated with `habi-zoo datasets
-      generate maze2d-large`
+    reason: 'not trained yet: HI habitized from dql-maze2d-large, which is not trained yet; then `habi-zoo train --algo hi
+      --env maze2d-large --teacher <dql checkpoint> --hp max_states=100000`'
   hi-hopper-medium:
     algo: hi
     task: hopper-medium

@@ -561,15 +561,77 @@ checkpoints:
   dv-maze2d-medium:
     algo: dv
     task: maze2d-medium
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/pointmaze/medium-v2
-    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-medium`
+    file: dv-maze2d-medium.zip
+    sha256: 394d7180bb5fb18d452ebda1089d39563a98e608c388ac15731fa4335046b70f
+    bundled_path: zoo/dv-maze2d-medium.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      d_model: 128
+      depth: 2
+      batch_size: 64
+      ema_decay: 0.999
+      seed: 0
+      train_wall_time_s: 4495
+      eval_candidates: 10
+      eval_sampling_steps: 10
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread, two or three jobs at once
+    results:
+      normalized_score: 13.832
+      normalized_score_se: 4.78
+      mean_return: 65.95
+      return_se: 16.37
+      success_rate: 0.21
+      episodes: 100
+      decisions_per_second: 51.7
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 10
+        sampling_steps: 10
+      dataset_id: habi-zoo/pointmaze/medium-v2
+      note: 'CPU budget (2% of the paper''s steps); sampler saved with 10 candidates and 10 DDIM steps (paper: 50 and 20);
+        evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/medium-v2 references'
   dv-maze2d-large:
     algo: dv
     task: maze2d-large
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/pointmaze/large-v2
-    reason: not trained yet; its dataset is regenerated with `habi-zoo datasets generate maze2d-large`
+    file: dv-maze2d-large.zip
+    sha256: 5d5cd66a99a31d6130d97eec156af10d7296ae58d6b1936fedf00b3c6a6e8a98
+    bundled_path: zoo/dv-maze2d-large.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      d_model: 128
+      depth: 2
+      batch_size: 64
+      ema_decay: 0.999
+      seed: 0
+      train_wall_time_s: 4512
+      eval_candidates: 10
+      eval_sampling_steps: 10
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread, two or three jobs at once
+    results:
+      normalized_score: 9.66
+      normalized_score_se: 3.154
+      mean_return: 47.14
+      return_se: 14.47
+      success_rate: 0.21
+      episodes: 100
+      decisions_per_second: 52.0
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 10
+        sampling_steps: 10
+      dataset_id: habi-zoo/pointmaze/large-v2
+      note: 'CPU budget (2% of the paper''s steps); sampler saved with 10 candidates and 10 DDIM steps (paper: 50 and 20);
+        evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/large-v2 references'
   dv-hopper-medium:
     algo: dv
     task: hopper-medium

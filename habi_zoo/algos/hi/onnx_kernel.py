@@ -38,7 +38,7 @@ class _ExportedMish(nn.Module):
 
 
 class _ExportedSoftplus(nn.Module):
-    """Softplus as relu(x) + log(1 + e^-|x|): vectorized kernels only, no overflow."""
+    """Softplus as relu(x) + log(1 + e^-|x|): no scalar Softplus kernel, no overflow."""
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return torch.relu(x) + torch.log(1.0 + torch.exp(-torch.abs(x)))

@@ -34,11 +34,40 @@ checkpoints:
   dql-maze2d-medium:
     algo: dql
     task: maze2d-medium
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/pointmaze/medium-v2
-    reason: 'not trained yet: the 2026-12-15 session gave both cores to the DV teachers and their habits; `habi-zoo train
-      --algo dql --env maze2d-medium` (20,000 steps, about 12 minutes of one core at the CPU profile) on the dataset of `habi-zoo
-      datasets generate maze2d-medium`'
+    file: dql-maze2d-medium.zip
+    sha256: f51a70a9da5b3073ec8141a299f54c240e4c4bf69f02409e7aa592a7ec104143
+    bundled_path: zoo/dql-maze2d-medium.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      hidden_sizes:
+      - 128
+      - 128
+      - 128
+      batch_size: 256
+      seed: 0
+      train_wall_time_s: 805
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread, two or three jobs at once
+    results:
+      normalized_score: 21.711
+      normalized_score_se: 3.371
+      mean_return: 92.93
+      return_se: 11.543
+      success_rate: 0.65
+      episodes: 100
+      decisions_per_second: 1711.7
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 50
+        selection: softmax
+        temperature: 1.0
+      dataset_id: habi-zoo/pointmaze/medium-v2
+      note: CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/medium-v2
+        references
   dql-maze2d-large:
     algo: dql
     task: maze2d-large
@@ -989,8 +1018,8 @@ checkpoints:
     status: not_trained
     dataset_id: habi-zoo/pointmaze/medium-v2
     teacher: dql-maze2d-medium
-    reason: 'not trained yet: HI habitized from dql-maze2d-medium, which is not trained yet; then `habi-zoo train --algo hi
-      --env maze2d-medium --teacher <dql checkpoint> --hp max_states=100000`'
+    reason: 'not trained yet: HI habitized from the bundled dql-maze2d-medium, `habi-zoo train --algo hi --env maze2d-medium
+      --teacher dql-maze2d-medium --hp max_states=100000` (about 15 minutes of one core)'
   hi-maze2d-large:
     algo: hi
     task: maze2d-large

@@ -4,7 +4,8 @@ A run lives in ``<log-folder>/<algo>/<task>_<n>/``: ``config.yaml`` (everything 
 ``command.txt``, ``checkpoints/step_<k>.zip`` with ``.state.safetensors`` beside each (optimizer
 and RNG states), CSV and TensorBoard logs, and the final ``<algo>-<task>.zip``. ``--resume``
 continues the newest run of that algo and task from its last checkpoint, with the same step count,
-optimizers and EMA weights.
+optimizers and EMA weights. ``--trained-agent CKPT`` (rl-zoo3's ``-i``) starts a new run from a
+saved model's weights instead, with fresh optimizers, for ``-n`` more gradient steps.
 """
 
 from __future__ import annotations
@@ -114,6 +115,13 @@ def build_parser() -> argparse.ArgumentParser:
         help="continue the newest run of this algo and task (with -n: to that many steps in all)",
     )
     parser.add_argument(
+        "-i",
+        "--trained-agent",
+        metavar="CKPT",
+        help="start a new run from this checkpoint's weights (path or registry name), with fresh "
+        "optimizers, for -n more gradient steps (default: the YAML profile's count)",
+    )
+    parser.add_argument(
         "--label-workers", type=int, help="HI only: label the teacher's states on this many Ray workers first"
     )
     parser.add_argument("--address", help="HI only: label on the Ray cluster at this address (implies Ray)")
@@ -130,6 +138,19 @@ def _teacher_for(args: argparse.Namespace, teacher_algo: str | None) -> str:
         if final.is_file():
             return str(final)
     return f"{teacher_algo}-{args.env}"  # a registry name
+
+
+def _load_trained_agent(
+    cls: type[OfflineAlgorithm], checkpoint: str, task: str, device: str, seed: int
+) -> OfflineAlgorithm:
+    """The ``--trained-agent`` model, set up to train on ``task``'s dataset (which its spec must match)."""
+    model = cls.load(checkpoint, device=device)
+    if model.task_name not in (None, task):
+        raise ValueError(f"--trained-agent {checkpoint} was trained on {model.task_name}, not {task}")
+    model.set_dataset(task)
+    # a new minibatch stream: replaying the first run's draws would repeat its first batches
+    model.set_random_seed(seed + model.num_timesteps)
+    return model
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -156,6 +177,9 @@ def _train(args: argparse.Namespace, argv: list[str]) -> int:
 
     task = get_task(args.env)
     cls = algorithms()[args.algo]
+    if args.trained_agent and (args.resume or args.hp):
+        raise ValueError("--trained-agent takes its hyperparameters from the checkpoint: drop --resume and --hp")
+    trained = None
     if args.resume:
         runs = run_dirs(args.log_folder, args.algo, task.name)
         if not runs:
@@ -182,27 +206,39 @@ def _train(args: argparse.Namespace, argv: list[str]) -> int:
             "hyperparameters": kwargs,
             "teacher": None,
         }
+        if args.trained_agent:
+            trained = _load_trained_agent(cls, args.trained_agent, task.name, args.device, args.seed)
         if args.algo == "hi":
-            config["teacher"] = _teacher_for(args, zoo.get("teacher_algo"))
+            known = args.teacher or (trained.teacher_name if trained is not None else None)
+            config["teacher"] = str(known) if known else _teacher_for(args, zoo.get("teacher_algo"))
+        if trained is not None:
+            config["hyperparameters"] = trained.config.to_dict()
+            config["trained_agent"] = {"checkpoint": str(args.trained_agent), "num_timesteps": trained.num_timesteps}
+            config["n_timesteps"] = trained.num_timesteps + (args.n_timesteps or int(zoo["n_timesteps"]))
         run_dir = new_run_dir(args.log_folder, args.algo, task.name)
         (run_dir / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
         (run_dir / "command.txt").write_text("habi-zoo train " + shlex.join(argv) + "\n")
 
     extra = {"teacher": config["teacher"], "teacher_name": Path(config["teacher"]).stem} if args.algo == "hi" else {}
     checkpoint = latest_checkpoint(run_dir) if args.resume else None
+    if args.resume and checkpoint is None and config.get("trained_agent"):  # killed before its first checkpoint
+        trained = _load_trained_agent(cls, config["trained_agent"]["checkpoint"], task.name, args.device, args.seed)
     if checkpoint is not None:
         model = cls.load(checkpoint, device=config["device"])
         model.set_dataset(task.name)
-        if args.algo == "hi":
-            from habi_zoo.algos.hi.hi import load_teacher
-
-            model.teacher = load_teacher(config["teacher"])
         model.load_training_state(checkpoint.with_suffix(".state.safetensors"))
         print(f"resuming {run_dir} from step {model.num_timesteps}")
+    elif trained is not None:
+        model = trained
+        print(f"continuing {config['trained_agent']['checkpoint']} from step {model.num_timesteps} in {run_dir}")
     else:
         model = cls(
             "MlpPolicy", task.name, seed=config["seed"], device=config["device"], **extra, **config["hyperparameters"]
         )
+    if args.algo == "hi" and (checkpoint is not None or trained is not None):
+        from habi_zoo.algos.hi.hi import load_teacher
+
+        model.teacher = load_teacher(config["teacher"])
     remaining = int(config["n_timesteps"]) - model.num_timesteps
     segment = len(list(run_dir.glob("progress*.csv")))
     if segment and (run_dir / "progress.csv").exists():  # keep the log of the interrupted segment

@@ -13,6 +13,7 @@ from pathlib import Path
 import imageio.v3 as iio
 import numpy as np
 import pytest
+import yaml
 
 from habi_zoo import DQL
 
@@ -155,6 +156,37 @@ def test_killed_run_resumes_from_its_last_checkpoint(umaze_small: str, tmp_path:
     assert DQL.load(tmp_path / "logs" / "dql" / "maze2d-umaze_1" / "dql-maze2d-umaze.zip").num_timesteps == 1600
 
 
+def test_trained_agent_starts_a_new_run_from_the_checkpoints_weights(umaze_small: str, tmp_path: Path) -> None:
+    first = run(tmp_path, "train", "--algo", "dql", "--env", "maze2d-umaze", "-n", "200", "--no-progress", *TINY_HP)
+    assert first.returncode == 0, first.stderr
+    start = tmp_path / "logs" / "dql" / "maze2d-umaze_1" / "dql-maze2d-umaze.zip"
+    more = run(
+        tmp_path, "train", "--algo", "dql", "--env", "maze2d-umaze", "-i", str(start), "-n", "50", "--no-progress"
+    )
+    assert more.returncode == 0, more.stderr
+    run_dir = tmp_path / "logs" / "dql" / "maze2d-umaze_2"
+    config = yaml.safe_load((run_dir / "config.yaml").read_text())
+    assert config["trained_agent"] == {"checkpoint": str(start), "num_timesteps": 200}
+    assert config["n_timesteps"] == 250
+    continued, origin = DQL.load(run_dir / "dql-maze2d-umaze.zip"), DQL.load(start)
+    assert continued.num_timesteps == 250
+    assert continued.config.hidden_sizes == [16, 16]  # the checkpoint's nets, not the YAML's
+    fresh = DQL("MlpPolicy", umaze_small, seed=0, hidden_sizes=[16, 16], critic_hidden_sizes=[16, 16])
+
+    def distance(a: DQL, b: DQL) -> float:
+        pairs = zip(a.policy.state_dict().values(), b.policy.state_dict().values(), strict=True)
+        return sum(float((x.float() - y.float()).norm()) for x, y in pairs)
+
+    # 50 more steps moved the weights a little from where the first run left them, far from a new init
+    assert 0 < distance(continued, origin) < 0.5 * distance(continued, fresh)
+    # and the run is resumable like any other
+    extended = run(
+        tmp_path, "train", "--algo", "dql", "--env", "maze2d-umaze", "--resume", "-n", "260", "--no-progress"
+    )
+    assert extended.returncode == 0, extended.stderr
+    assert DQL.load(run_dir / "dql-maze2d-umaze.zip").num_timesteps == 260
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [
@@ -162,6 +194,14 @@ def test_killed_run_resumes_from_its_last_checkpoint(umaze_small: str, tmp_path:
         (("train", "--algo", "dql", "--env", "maze2d-umazz"), "Did you mean: maze2d-umaze"),
         (("train", "--algo", "dql", "--env", "maze2d-umaze", "--hp", "etta=1"), "unknown DQL hyperparameter 'etta'"),
         (("train", "--algo", "dql", "--env", "maze2d-umaze", "--resume"), "--resume: no run of dql"),
+        (
+            ("train", "--algo", "dql", "--env", "maze2d-umaze", "-i", "dql-maze2d-umaze", "--hp", "eta=2"),
+            "--trained-agent takes its hyperparameters from the checkpoint",
+        ),
+        (
+            ("train", "--algo", "dql", "--env", "maze2d-medium", "-i", "dql-maze2d-umaze"),
+            "was trained on maze2d-umaze, not maze2d-medium",
+        ),
         (("eval", "dql-maze2d-umze"), "Did you mean: dql-maze2d-umaze"),
         (("eval", "hi-kitchen-partial"), "cannot be obtained offline"),
         (("enjoy", "dql-maze2d-umaze", "--video", "out.avi"), "--video must end in .mp4 or .gif"),

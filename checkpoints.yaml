@@ -1015,11 +1015,55 @@ checkpoints:
   hi-dql-maze2d-medium:
     algo: hi
     task: maze2d-medium
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/pointmaze/medium-v2
     teacher: dql-maze2d-medium
-    reason: 'not trained yet: HI habitized from the bundled dql-maze2d-medium, `habi-zoo train --algo hi --env maze2d-medium
-      --teacher dql-maze2d-medium --hp max_states=100000` (about 15 minutes of one core)'
+    file: hi-dql-maze2d-medium.zip
+    sha256: efab991ad1a61456cc5ac6d70ef9ac155d3548a3d238ac64f9aaa79b5b157521
+    bundled_path: zoo/hi-dql-maze2d-medium.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 100000
+      teacher_candidates: 50
+      stored_candidates: 20
+      latent_dim: 256
+      hidden_size: 256
+      seed: 0
+      train_wall_time_s: 837
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread, three jobs at once
+    results:
+      normalized_score: 19.842
+      normalized_score_se: 2.532
+      mean_return: 86.53
+      return_se: 8.67
+      success_rate: 0.6
+      episodes: 100
+      decisions_per_second: 15868.3
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/pointmaze/medium-v2
+      without_critic:
+        normalized_score: 13.362
+        normalized_score_se: 2.497
+        mean_return: 64.34
+        return_se: 8.55
+        success_rate: 0.46
+        episodes: 100
+        decisions_per_second: 33403.6
+        seed: 0
+        n_envs: 10
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/pointmaze/medium-v2
+      note: CPU budget, habitized from the bundled dql-maze2d-medium (100,000 labeled states, 50 teacher candidates each,
+        labeling included in the wall time); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/medium-v2
+        references
   hi-maze2d-large:
     algo: hi
     task: maze2d-large

@@ -222,7 +222,8 @@ def _train(args: argparse.Namespace, argv: list[str]) -> int:
     extra = {"teacher": config["teacher"], "teacher_name": Path(config["teacher"]).stem} if args.algo == "hi" else {}
     checkpoint = latest_checkpoint(run_dir) if args.resume else None
     if args.resume and checkpoint is None and config.get("trained_agent"):  # killed before its first checkpoint
-        trained = _load_trained_agent(cls, config["trained_agent"]["checkpoint"], task.name, args.device, args.seed)
+        ref = config["trained_agent"]["checkpoint"]
+        trained = _load_trained_agent(cls, ref, task.name, config["device"], int(config["seed"]))
     if checkpoint is not None:
         model = cls.load(checkpoint, device=config["device"])
         model.set_dataset(task.name)

@@ -179,6 +179,13 @@ def test_trained_agent_starts_a_new_run_from_the_checkpoints_weights(umaze_small
 
     # 50 more steps moved the weights a little from where the first run left them, far from a new init
     assert 0 < distance(continued, origin) < 0.5 * distance(continued, fresh)
+    # a run killed before its first checkpoint resumes from the trained agent, not from a new init
+    for saved in (run_dir / "checkpoints").iterdir():
+        saved.unlink()
+    restarted = run(tmp_path, "train", "--algo", "dql", "--env", "maze2d-umaze", "--resume", "--no-progress")
+    assert restarted.returncode == 0, restarted.stderr
+    assert "from step 200" in restarted.stdout
+    assert DQL.load(run_dir / "dql-maze2d-umaze.zip").num_timesteps == 250
     # and the run is resumable like any other
     extended = run(
         tmp_path, "train", "--algo", "dql", "--env", "maze2d-umaze", "--resume", "-n", "260", "--no-progress"

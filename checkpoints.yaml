@@ -71,11 +71,40 @@ checkpoints:
   dql-maze2d-large:
     algo: dql
     task: maze2d-large
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/pointmaze/large-v2
-    reason: 'not trained yet: the 2026-12-15 session gave both cores to the DV teachers and their habits; `habi-zoo train
-      --algo dql --env maze2d-large` (20,000 steps, about 12 minutes of one core at the CPU profile) on the dataset of `habi-zoo
-      datasets generate maze2d-large`'
+    file: dql-maze2d-large.zip
+    sha256: 62ccab208f87ce7ed7080652f9efffe902d5586ba0d936fdc1e533b9b7fe64c0
+    bundled_path: zoo/dql-maze2d-large.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      hidden_sizes:
+      - 128
+      - 128
+      - 128
+      batch_size: 256
+      seed: 0
+      train_wall_time_s: 1090
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread, three jobs at once
+    results:
+      normalized_score: 15.626
+      normalized_score_se: 1.83
+      mean_return: 74.51
+      return_se: 8.395
+      success_rate: 0.46
+      episodes: 100
+      decisions_per_second: 1083.6
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 50
+        selection: softmax
+        temperature: 1.0
+      dataset_id: habi-zoo/pointmaze/large-v2
+      note: CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/large-v2
+        references
   dql-hopper-medium:
     algo: dql
     task: hopper-medium
@@ -1119,11 +1148,55 @@ checkpoints:
   hi-dql-maze2d-large:
     algo: hi
     task: maze2d-large
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/pointmaze/large-v2
     teacher: dql-maze2d-large
-    reason: 'not trained yet: HI habitized from dql-maze2d-large, which is not trained yet; then `habi-zoo train --algo hi
-      --env maze2d-large --teacher <dql checkpoint> --hp max_states=100000`'
+    file: hi-dql-maze2d-large.zip
+    sha256: a0e0925846bf765fb97260f4b871d211453636747ca9d6a3e36fb3f93e37fec6
+    bundled_path: zoo/hi-dql-maze2d-large.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      labeled_states: 100000
+      teacher_candidates: 50
+      stored_candidates: 20
+      latent_dim: 256
+      hidden_size: 256
+      seed: 0
+      train_wall_time_s: 877
+      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread, three jobs at once
+    results:
+      normalized_score: 15.033
+      normalized_score_se: 1.786
+      mean_return: 71.79
+      return_se: 8.196
+      success_rate: 0.46
+      episodes: 100
+      decisions_per_second: 13726.3
+      seed: 0
+      n_envs: 10
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/pointmaze/large-v2
+      without_critic:
+        normalized_score: 13.351
+        normalized_score_se: 1.794
+        mean_return: 64.07
+        return_se: 8.233
+        success_rate: 0.41
+        episodes: 100
+        decisions_per_second: 33282.9
+        seed: 0
+        n_envs: 10
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/pointmaze/large-v2
+      note: CPU budget, habitized from the bundled dql-maze2d-large (100,000 labeled states, 50 teacher candidates each, labeling
+        included in the wall time); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/large-v2
+        references
   hi-hopper-medium:
     algo: hi
     task: hopper-medium

@@ -37,7 +37,12 @@ def measure(bf16: bool, calls: int, train_steps: int, obs_dim: int = 6, act_dim:
 def training_speed(d_model: int, batch_size: int, bf16: bool, steps: int) -> float:
     """Gradient steps/s (planner + horizon critic + inverse dynamics) on maze2d-shaped random data."""
     model = DV(
-        "MlpPolicy", random_dataset(6, 2, n=2000), seed=0, d_model=d_model, batch_size=batch_size, bf16_training=bf16
+        "MlpPolicy",
+        random_dataset(6, 2, n=2000),
+        seed=0,
+        d_model=d_model,
+        batch_size=batch_size,
+        precision="bf16" if bf16 else "fp32",
     )
     model.learn(2, log_interval=0)
     start = time.perf_counter()
@@ -57,7 +62,7 @@ def main() -> None:
     print("|---|---|---|---|")
     for bf16 in (True, False):
         latency, train = measure(bf16, args.calls, args.train_steps)
-        name = "bfloat16 planner copy (default)" if bf16 else "float32"
+        name = "bfloat16 planner copy (default; float32 without native bf16)" if bf16 else "float32"
         print(f"| {name} | {latency:.3f} s | {1 / latency:.2f} | {train:.1f} |", flush=True)
     print("\n| training (H=32) | d_model | batch | train steps/s |")
     print("|---|---|---|---|")

@@ -34,6 +34,7 @@ from habi_zoo.common.checkpoint import CheckpointError, load_state_strict, read_
 from habi_zoo.common.config import AlgoConfig
 from habi_zoo.common.normalization import GaussianNormalizer
 from habi_zoo.common.policies import ObservationAdapter
+from habi_zoo.common.precision import training_autocast, warn_if_emulated
 from habi_zoo.data.dataset import OfflineDataset, load_dataset
 
 
@@ -235,6 +236,10 @@ class OfflineAlgorithm(BaseAlgorithm):
     def train_step(self) -> dict[str, float]:
         """One gradient step on a batch from the dataset; returns the metrics to log."""
 
+    def _autocast(self) -> torch.autocast:
+        """The context of a training step's forward passes, from ``precision`` (fp32: a no-op)."""
+        return training_autocast(self.config.precision, self.device)
+
     @abstractmethod
     def _predict_normalized(self, obs: torch.Tensor, deterministic: bool) -> torch.Tensor:
         """Normalized observations (B, obs_dim) -> actions in [-1, 1] (B, act_dim)."""
@@ -338,6 +343,7 @@ class OfflineAlgorithm(BaseAlgorithm):
             self._logger = sb3_utils.configure_logger(
                 self.verbose, self.tensorboard_log, tb_log_name or self.algorithm_name, reset_num_timesteps
             )
+        warn_if_emulated(self.config.precision, self.device)
         callback = self._init_callback(callback, progress_bar)
         callback.on_training_start(locals(), globals())
         self.policy.train()

@@ -6,6 +6,7 @@ import dataclasses
 from typing import Any, ClassVar, Self
 
 from habi_zoo.common.naming import did_you_mean
+from habi_zoo.common.precision import check_precision
 
 
 @dataclasses.dataclass
@@ -13,15 +14,27 @@ class AlgoConfig:
     """Hyperparameters of one algorithm; subclasses add fields with defaults and docstrings."""
 
     algorithm: ClassVar[str] = ""
+    legacy_precision_keys: ClassVar[tuple[str, ...]] = ()
+    """Boolean keys of older releases that meant ``precision: bf16`` (read, never written)."""
+
+    precision: str = "fp32"
+    """fp32 | bf16: bfloat16 autocast for training forward and backward passes, with float32
+    master weights, optimizer states, EMA copies, losses and checkpoints (habi_zoo.common.precision)."""
 
     @classmethod
     def field_names(cls) -> list[str]:
         return [f.name for f in dataclasses.fields(cls)]
 
     @classmethod
+    def accepted_names(cls) -> list[str]:
+        """Field names plus the legacy keys that still load."""
+        return [*cls.field_names(), *cls.legacy_precision_keys]
+
+    @classmethod
     def from_kwargs(cls, kwargs: dict[str, Any]) -> Self:
         """Build from keyword arguments; an unknown key names the closest valid ones."""
         names = cls.field_names()
+        kwargs = cls._upgrade_legacy_keys(kwargs)
         for key in kwargs:
             if key not in names:
                 hint = did_you_mean(key, names)
@@ -30,8 +43,27 @@ class AlgoConfig:
         config.validate()
         return config
 
+    @classmethod
+    def _upgrade_legacy_keys(cls, kwargs: dict[str, Any]) -> dict[str, Any]:
+        """Map a legacy boolean (e.g. DQL's ``bf16``) to ``precision``; a contradiction is an error."""
+        upgraded = dict(kwargs)
+        for key in cls.legacy_precision_keys:
+            if key not in upgraded:
+                continue
+            value = upgraded.pop(key)
+            if not isinstance(value, bool):
+                raise ValueError(f"{cls.algorithm} hyperparameter {key!r} must be true or false, got {value!r}")
+            precision = "bf16" if value else "fp32"
+            if upgraded.setdefault("precision", precision) != precision:
+                raise ValueError(
+                    f"{cls.algorithm} hyperparameters {key}={value} and precision={upgraded['precision']!r} "
+                    f"disagree; {key!r} is the old name of precision, give only precision"
+                )
+        return upgraded
+
     def validate(self) -> None:
         """Raise ValueError for values out of range; subclasses extend it."""
+        check_precision(self.precision)
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import copy
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import TypeVar
 
 import torch
@@ -16,13 +18,37 @@ def frozen_copy(module: ModuleT) -> ModuleT:
     return copy.deepcopy(module).requires_grad_(False)
 
 
+@contextmanager
+def frozen_weights(module: nn.Module) -> Iterator[None]:
+    """Inside the block ``module``'s parameters get no gradients (gradients still flow through it)."""
+    module.requires_grad_(False)
+    try:
+        yield
+    finally:
+        module.requires_grad_(True)
+
+
 @torch.no_grad()
 def ema_update(ema_model: nn.Module, model: nn.Module, decay: float) -> None:
-    """ema <- decay * ema + (1 - decay) * model, parameter by parameter (buffers are copied)."""
-    for ema_p, p in zip(ema_model.parameters(), model.parameters(), strict=True):
-        ema_p.lerp_(p, 1.0 - decay)
+    """ema <- decay * ema + (1 - decay) * model, all parameters in one foreach lerp (buffers are copied)."""
+    ema_params: list[torch.Tensor] = list(ema_model.parameters())
+    params: list[torch.Tensor] = list(model.parameters())
+    if len(ema_params) != len(params):
+        raise ValueError(f"EMA model has {len(ema_params)} parameters, the model {len(params)}")
+    torch._foreach_lerp_(ema_params, params, 1.0 - decay)
     for ema_b, b in zip(ema_model.buffers(), model.buffers(), strict=True):
         ema_b.copy_(b)
+
+
+@torch.no_grad()
+def polyak_update(target_model: nn.Module, model: nn.Module, tau: float) -> None:
+    """target <- (1 - tau) * target + tau * model: Stable-Baselines3's polyak_update, with foreach ops."""
+    targets: list[torch.Tensor] = list(target_model.parameters())
+    params: list[torch.Tensor] = list(model.parameters())
+    if len(targets) != len(params):
+        raise ValueError(f"target model has {len(targets)} parameters, the model {len(params)}")
+    torch._foreach_mul_(targets, 1.0 - tau)
+    torch._foreach_add_(targets, params, alpha=tau)
 
 
 @torch.no_grad()

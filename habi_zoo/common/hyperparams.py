@@ -33,7 +33,7 @@ def read_hyperparams_file(path: Path, config_class: type[AlgoConfig]) -> dict[st
     data = yaml.safe_load(path.read_text()) or {}
     if not isinstance(data, dict) or "default" not in data:
         raise ValueError(f"{path}: expected a mapping with a 'default' entry")
-    allowed = [*config_class.field_names(), *ZOO_KEYS]
+    allowed = [*config_class.accepted_names(), *ZOO_KEYS]
     for task, entry in data.items():
         if task != "default":
             get_task(task)  # unknown task names are errors, with the closest names

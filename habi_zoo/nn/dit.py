@@ -7,6 +7,7 @@ import math
 import torch
 from torch import nn
 
+from habi_zoo.nn.activations import Mish
 from habi_zoo.nn.attention import SelfAttention, feed_forward, sinusoidal_table
 
 
@@ -17,7 +18,7 @@ class FourierTimeEmbedding(nn.Module):
         super().__init__()
         freqs = torch.randn(n_freqs, generator=torch.Generator().manual_seed(seed)) * scale
         self.register_buffer("freqs", freqs)  # persistent: it is part of the trained model
-        self.net = nn.Sequential(nn.Linear(2 * n_freqs, dim), nn.Mish(), nn.Linear(dim, dim))
+        self.net = nn.Sequential(nn.Linear(2 * n_freqs, dim), Mish(), nn.Linear(dim, dim))
 
     def forward(self, t: torch.Tensor) -> torch.Tensor:
         freqs: torch.Tensor = self.freqs  # type: ignore[assignment]
@@ -60,9 +61,9 @@ class DiT1d(nn.Module):
         self.time = nn.Sequential(
             FourierTimeEmbedding(time_dim),
             nn.Linear(time_dim, d_model),
-            nn.Mish(),
+            Mish(),
             nn.Linear(d_model, d_model),
-            nn.Mish(),
+            Mish(),
         )
         self.blocks = nn.ModuleList(DiTBlock(d_model, n_heads) for _ in range(depth))
         self.final_norm = nn.LayerNorm(d_model, elementwise_affine=False, eps=1e-6)

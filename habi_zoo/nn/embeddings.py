@@ -7,6 +7,8 @@ import math
 import torch
 from torch import nn
 
+from habi_zoo.nn.activations import Mish
+
 
 class SinusoidalEmbedding(nn.Module):
     """t (B,) -> (B, dim): [sin(t w_k), cos(t w_k)] with w_k = 10000^(-k / (dim/2 - 1))."""
@@ -30,7 +32,7 @@ class TimeEmbedding(nn.Module):
 
     def __init__(self, dim: int = 16) -> None:
         super().__init__()
-        self.net = nn.Sequential(SinusoidalEmbedding(dim), nn.Linear(dim, 2 * dim), nn.Mish(), nn.Linear(2 * dim, dim))
+        self.net = nn.Sequential(SinusoidalEmbedding(dim), nn.Linear(dim, 2 * dim), Mish(), nn.Linear(2 * dim, dim))
 
     def forward(self, t: torch.Tensor) -> torch.Tensor:
         return self.net(t)

@@ -6,8 +6,10 @@ from collections.abc import Sequence
 
 from torch import nn
 
+from habi_zoo.nn.activations import Mish
+
 ACTIVATIONS: dict[str, type[nn.Module]] = {
-    "mish": nn.Mish,
+    "mish": Mish,
     "relu": nn.ReLU,
     "tanh": nn.Tanh,
     "gelu": nn.GELU,

@@ -14,6 +14,7 @@ SELECTIONS = ("softmax", "argmax")
 @dataclass
 class DQLConfig(AlgoConfig):
     algorithm: ClassVar[str] = "DQL"
+    legacy_precision_keys: ClassVar[tuple[str, ...]] = ("bf16",)
 
     learning_rate: float = 3e-4
     """Actor learning rate (Adam)."""
@@ -50,10 +51,9 @@ class DQLConfig(AlgoConfig):
     temperature: float = 1.0
     inference_actor: str = "ema"
     """ema | online: which actor samples at inference (and for the critic's targets, always the EMA)."""
-    bf16: bool = False
-    """bfloat16 autocast for training forward passes on the CPU."""
 
     def validate(self) -> None:
+        super().validate()
         if self.reward_mode not in REWARD_MODES:
             raise ValueError(f"reward_mode must be one of {REWARD_MODES}, got {self.reward_mode!r}")
         if self.selection not in SELECTIONS:

@@ -13,14 +13,14 @@ from typing import Any, ClassVar
 import numpy as np
 import torch
 import torch.nn.functional as F
-from stable_baselines3.common.utils import polyak_update
 from torch import nn
 
 from habi_zoo.algos.dql.config import DQLConfig
 from habi_zoo.algos.dql.inference import DecisionKernel
 from habi_zoo.algos.dql.policies import DQLPolicy
 from habi_zoo.common.base_class import OfflineAlgorithm
-from habi_zoo.common.ema import ema_update, hard_update
+from habi_zoo.common.ema import ema_update, frozen_weights, hard_update, polyak_update
+from habi_zoo.common.optim import adam
 from habi_zoo.diffusion.sampler import ddpm_sample, epsilon_loss
 from habi_zoo.diffusion.schedules import DiscreteSchedule
 
@@ -43,8 +43,8 @@ class DQL(OfflineAlgorithm):
             self.obs_dim, self.act_dim, cfg.hidden_sizes, cfg.critic_hidden_sizes, cfg.time_embedding_dim
         ).to(self.device)
         self.schedule = DiscreteSchedule.named(cfg.beta_schedule, cfg.n_diffusion_steps).to(self.device)
-        self.actor_optimizer = torch.optim.Adam(self.policy.actor.parameters(), lr=cfg.learning_rate)
-        self.critic_optimizer = torch.optim.Adam(self.policy.critic.parameters(), lr=cfg.critic_learning_rate)
+        self.actor_optimizer = adam(self.policy.actor.parameters(), lr=cfg.learning_rate)
+        self.critic_optimizer = adam(self.policy.critic.parameters(), lr=cfg.critic_learning_rate)
         self.n_candidates = cfg.n_candidates
         self.selection = cfg.selection
         self.temperature = cfg.temperature
@@ -84,10 +84,9 @@ class DQL(OfflineAlgorithm):
         idx = torch.randint(0, data["obs"].shape[0], (cfg.batch_size,), device=self.device, generator=self._generator)
         obs, actions, rewards = data["obs"][idx], data["actions"][idx], data["rewards"][idx]
         next_obs, not_done = data["next_obs"][idx], data["not_done"][idx]
-        autocast = torch.autocast(device_type=self.device.type, dtype=torch.bfloat16, enabled=cfg.bf16)
 
         # ---- critic: r + gamma * min(Q1', Q2')(s', a'), a' from the EMA actor
-        with torch.no_grad(), autocast:
+        with torch.no_grad(), self._autocast():
             if cfg.max_q_backup:
                 k = cfg.n_backup_samples
                 repeated = next_obs.repeat_interleave(k, dim=0)
@@ -96,7 +95,7 @@ class DQL(OfflineAlgorithm):
             else:
                 target_q = nets.critic_target.q_min(next_obs, self._sample_actions(nets.actor_ema, next_obs))
             target = rewards + not_done * cfg.gamma * target_q.float()
-        with autocast:
+        with self._autocast():
             q1, q2 = nets.critic(obs, actions)
         critic_loss = F.mse_loss(q1.float(), target) + F.mse_loss(q2.float(), target)
         self.critic_optimizer.zero_grad(set_to_none=True)
@@ -104,19 +103,22 @@ class DQL(OfflineAlgorithm):
         self._clip(nets.critic)
         self.critic_optimizer.step()
 
-        # ---- actor: diffusion BC loss + eta * normalized Q of actions from the full reverse chain
-        with autocast:
-            bc_loss = epsilon_loss(nets.actor, self.schedule, actions, obs, generator=self._generator)
-            new_actions = self._sample_actions(nets.actor, obs)
-            q1_new, q2_new = nets.critic(obs, new_actions)
-        q1_new, q2_new = q1_new.float(), q2_new.float()
-        coin = torch.rand((), device=self.device, generator=self._generator) < 0.5
-        q_loss = (
-            -q1_new.mean() / q2_new.abs().mean().detach() if coin else -q2_new.mean() / q1_new.abs().mean().detach()
-        )
-        actor_loss = bc_loss.float() + cfg.eta * q_loss
-        self.actor_optimizer.zero_grad(set_to_none=True)
-        actor_loss.backward()
+        # ---- actor: diffusion BC loss + eta * normalized Q of actions from the full reverse chain.
+        # The critic's weights are frozen meanwhile: the actor loss needs gradients through the
+        # critic's input only, and the critic's own would be discarded at its next zero_grad.
+        with frozen_weights(nets.critic):
+            with self._autocast():
+                bc_loss = epsilon_loss(nets.actor, self.schedule, actions, obs, generator=self._generator)
+                new_actions = self._sample_actions(nets.actor, obs)
+                q1_new, q2_new = nets.critic(obs, new_actions)
+            q1_new, q2_new = q1_new.float(), q2_new.float()
+            coin = torch.rand((), device=self.device, generator=self._generator) < 0.5
+            q_loss = (
+                -q1_new.mean() / q2_new.abs().mean().detach() if coin else -q2_new.mean() / q1_new.abs().mean().detach()
+            )
+            actor_loss = bc_loss.float() + cfg.eta * q_loss
+            self.actor_optimizer.zero_grad(set_to_none=True)
+            actor_loss.backward()
         self._clip(nets.actor)
         self.actor_optimizer.step()
 
@@ -127,7 +129,7 @@ class DQL(OfflineAlgorithm):
                 hard_update(nets.actor_ema, nets.actor)
             else:
                 ema_update(nets.actor_ema, nets.actor, cfg.ema_decay)
-        polyak_update(nets.critic.parameters(), nets.critic_target.parameters(), cfg.tau)
+        polyak_update(nets.critic_target, nets.critic, cfg.tau)
         return {
             "critic_loss": critic_loss.item(),
             "actor_loss": actor_loss.item(),

@@ -15,6 +15,7 @@ from torch import nn
 
 from habi_zoo.algos.dql.policies import DQLPolicy, NoiseNet
 from habi_zoo.diffusion.schedules import DiscreteSchedule
+from habi_zoo.nn.activations import mish
 from habi_zoo.nn.critics import TwinQ
 
 
@@ -22,19 +23,10 @@ def _linears(mlp: nn.Sequential) -> list[nn.Linear]:
     return [m for m in mlp if isinstance(m, nn.Linear)]
 
 
-def fast_mish(x: torch.Tensor) -> torch.Tensor:
-    """Mish, x tanh(softplus(x)), as x n / (n + 2) with n = e^x (e^x + 2): one exp instead of
-    softplus and tanh, about 2.5x faster than F.mish on (50, 256) on this CPU. For x > 20 the
-    ratio is 1 in float32, so clamping the exponent changes nothing."""
-    e = torch.exp(x.clamp(max=20.0))
-    n = e * (e + 2.0)
-    return x * n / (n + 2.0)
-
-
 def _mlp_tail(h: torch.Tensor, layers: list[nn.Linear]) -> torch.Tensor:
     """Mish after the already-computed first layer, then the remaining Linear layers."""
     for layer in layers:
-        h = F.linear(fast_mish(h), layer.weight, layer.bias)
+        h = F.linear(mish(h), layer.weight, layer.bias)
     return h
 
 

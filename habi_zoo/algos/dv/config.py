@@ -14,6 +14,7 @@ RETURN_MODES = ("goal_steps", "discounted", "terminal_penalty")
 @dataclass
 class DVConfig(AlgoConfig):
     algorithm: ClassVar[str] = "DV"
+    legacy_precision_keys: ClassVar[tuple[str, ...]] = ("bf16_training",)
 
     horizon: int = 32
     """H: state tokens per plan."""
@@ -63,12 +64,12 @@ class DVConfig(AlgoConfig):
     rebase_xy: bool = True
     """Give the inverse dynamics the plan's next xy (first two state dims) relative to the current xy."""
     normalize_obs: bool = True
-    bf16_training: bool = False
-    """bfloat16 autocast for the planner's and critic's training forward passes (AMX on this CPU)."""
     bf16_inference: bool = True
-    """Sample plans with a bfloat16 copy of the EMA planner (AMX on this CPU)."""
+    """Sample plans with a bfloat16 copy of the EMA planner where the device multiplies bfloat16
+    natively (AMX CPUs, recent GPUs); float32 elsewhere, where bfloat16 is emulated and slower."""
 
     def validate(self) -> None:
+        super().validate()
         if self.value_mode not in VALUE_MODES:
             raise ValueError(f"value_mode must be one of {VALUE_MODES}, got {self.value_mode!r}")
         if self.return_mode not in RETURN_MODES:

@@ -15,14 +15,15 @@ from typing import Any, ClassVar
 import numpy as np
 import torch
 import torch.nn.functional as F
-from stable_baselines3.common.utils import polyak_update
 from torch import nn
 
 from habi_zoo.algos.dql.policies import NoiseNet
 from habi_zoo.algos.dv.config import DVConfig
 from habi_zoo.algos.dv.returns import returns_to_go, shaped_rewards
 from habi_zoo.common.base_class import OfflineAlgorithm
-from habi_zoo.common.ema import ema_update, frozen_copy, hard_update
+from habi_zoo.common.ema import ema_update, frozen_copy, hard_update, polyak_update
+from habi_zoo.common.optim import adam, adamw
+from habi_zoo.common.precision import native_bf16
 from habi_zoo.diffusion.sampler import ddpm_sample, epsilon_loss
 from habi_zoo.diffusion.schedules import ContinuousVP, DiscreteSchedule
 from habi_zoo.diffusion.solvers import continuous_epsilon_loss, ddim_sample
@@ -62,11 +63,9 @@ class DV(OfflineAlgorithm):
         self.schedule = ContinuousVP()
         self.invdyn_schedule = DiscreteSchedule.named(cfg.invdyn_schedule, cfg.invdyn_steps).to(self.device)
         nets = self.policy
-        self.planner_optimizer = torch.optim.AdamW(
-            nets.planner.parameters(), lr=cfg.learning_rate, weight_decay=cfg.weight_decay
-        )
-        self.critic_optimizer = torch.optim.Adam(nets.critic.parameters(), lr=cfg.critic_learning_rate)
-        self.invdyn_optimizer = torch.optim.AdamW(
+        self.planner_optimizer = adamw(nets.planner.parameters(), lr=cfg.learning_rate, weight_decay=cfg.weight_decay)
+        self.critic_optimizer = adam(nets.critic.parameters(), lr=cfg.critic_learning_rate)
+        self.invdyn_optimizer = adamw(
             nets.invdyn.parameters(), lr=cfg.invdyn_learning_rate, weight_decay=cfg.invdyn_weight_decay
         )
         mask = torch.zeros(1, cfg.horizon, 1, dtype=torch.bool, device=self.device)
@@ -129,7 +128,7 @@ class DV(OfflineAlgorithm):
         windows = data["states"][data["window_index"][rows]]  # (B, H, obs_dim)
         metrics: dict[str, float] = {}
 
-        with self._train_autocast():
+        with self._autocast():
             planner_loss = continuous_epsilon_loss(nets.planner, self.schedule, windows, self._first_token, generator=g)
         self.planner_optimizer.zero_grad(set_to_none=True)
         planner_loss.backward()
@@ -137,7 +136,7 @@ class DV(OfflineAlgorithm):
         metrics["planner_loss"] = planner_loss.item()
 
         if cfg.value_mode == "horizon_critic":
-            with self._train_autocast():
+            with self._autocast():
                 values = nets.critic(windows)
             critic_loss = F.mse_loss(values.float(), data["window_value"][rows])
         else:
@@ -150,7 +149,10 @@ class DV(OfflineAlgorithm):
         pairs = torch.randint(0, data["pair_index"].shape[0], (cfg.batch_size,), device=self.device, generator=g)
         states = data["states"][data["pair_index"][pairs]]  # (B, 2, obs_dim)
         cond = self._invdyn_condition(states[:, 0], states[:, 1])
-        invdyn_loss = epsilon_loss(nets.invdyn, self.invdyn_schedule, data["pair_action"][pairs], cond, generator=g)
+        with self._autocast():
+            invdyn_loss = epsilon_loss(
+                nets.invdyn, self.invdyn_schedule, data["pair_action"][pairs], cond, generator=g
+            ).float()
         self.invdyn_optimizer.zero_grad(set_to_none=True)
         invdyn_loss.backward()
         self.invdyn_optimizer.step()
@@ -166,11 +168,8 @@ class DV(OfflineAlgorithm):
             else:
                 ema_update(ema, online, decay)
         if cfg.value_mode == "state_value":
-            polyak_update(nets.critic.parameters(), nets.critic_target.parameters(), cfg.value_tau)
+            polyak_update(nets.critic_target, nets.critic, cfg.value_tau)
         return metrics
-
-    def _train_autocast(self) -> torch.autocast:
-        return torch.autocast(device_type=self.device.type, dtype=torch.bfloat16, enabled=self.config.bf16_training)
 
     def _state_value_loss(self, data: dict[str, Any]) -> torch.Tensor:
         """TD on dataset transitions: V(s) <- r + gamma (1 - d) V_target(s')."""
@@ -179,22 +178,24 @@ class DV(OfflineAlgorithm):
             0, data["rewards"].shape[0], (cfg.batch_size,), device=self.device, generator=self._generator
         )
         state_idx = data["obs_index"][idx]
-        with torch.no_grad():
-            target = data["rewards"][idx] + cfg.gamma * data["not_done"][idx] * nets.critic_target(
-                data["states"][state_idx + 1]
-            )
-        return F.mse_loss(nets.critic(data["states"][state_idx]), target)
+        with torch.no_grad(), self._autocast():
+            next_value = nets.critic_target(data["states"][state_idx + 1]).float()
+        target = data["rewards"][idx] + cfg.gamma * data["not_done"][idx] * next_value
+        with self._autocast():
+            value = nets.critic(data["states"][state_idx])
+        return F.mse_loss(value.float(), target)
 
     # ---- inference --------------------------------------------------------------------------
 
     def _inference_planner(self) -> Callable[[torch.Tensor, torch.Tensor], torch.Tensor]:
-        """The EMA planner as an eps model; with ``bf16_inference`` a cached bfloat16 copy.
+        """The EMA planner as an eps model; with ``bf16_inference`` on a device that multiplies
+        bfloat16 natively, a cached bfloat16 copy.
 
         The copy's time embedding stays float32: its Fourier angles (up to ~100 rad) would lose
         their phase in bfloat16. State arithmetic of the sampler stays float32 throughout.
         """
         ema = self.policy.planner_ema
-        if not self.config.bf16_inference:
+        if not (self.config.bf16_inference and native_bf16(self.device)):
             return ema
         if self._bf16_planner is None or self._bf16_planner_step != self.num_timesteps:
             copy_ = frozen_copy(ema).to(torch.bfloat16)

@@ -41,6 +41,7 @@ class HIConfig(AlgoConfig):
     normalize_obs: bool = True
 
     def validate(self) -> None:
+        super().validate()
         for name in (
             "latent_dim",
             "hidden_size",

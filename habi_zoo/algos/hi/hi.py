@@ -34,6 +34,7 @@ from habi_zoo.algos.hi.labeling import (
 from habi_zoo.algos.hi.onnx_kernel import STATIC_MAX_BATCH, OnnxHabit
 from habi_zoo.algos.hi.policies import HIPolicy
 from habi_zoo.common.base_class import OfflineAlgorithm
+from habi_zoo.common.optim import adam
 
 # Float32 decisions run in ONNX Runtime at every batch size (faster than the float32 PyTorch kernel
 # at each one measured, 1-256: benchmarks/hi_kernel_crossover.py). ``batch_precision="bfloat16"``
@@ -118,11 +119,11 @@ class HI(OfflineAlgorithm):
             self.obs_dim, self.act_dim, cfg.latent_dim, cfg.hidden_size, cfg.sigma_min, cfg.beta_init
         ).to(self.device)
         nets = self.policy
-        self.optimizer = torch.optim.Adam(
+        self.optimizer = adam(
             [*nets.prior.parameters(), *nets.posterior.parameters(), *nets.decoder.parameters()], lr=cfg.learning_rate
         )
-        self.critic_optimizer = torch.optim.Adam(nets.critic.parameters(), lr=cfg.critic_learning_rate)
-        self.beta_optimizer = torch.optim.Adam([nets.log_beta], lr=cfg.beta_learning_rate)
+        self.critic_optimizer = adam(nets.critic.parameters(), lr=cfg.critic_learning_rate)
+        self.beta_optimizer = adam([nets.log_beta], lr=cfg.beta_learning_rate)
         self.n_candidates = cfg.n_candidates
         self._kernel: HabitKernel | None = None
         self._kernel_key: tuple[int, str] = (-1, "")
@@ -230,10 +231,11 @@ class HI(OfflineAlgorithm):
         idx = torch.randint(0, data["obs"].shape[0], (cfg.batch_size,), device=self.device, generator=g)
         obs, best = data["obs"][idx], data["best"][idx]
 
-        prior_mu, prior_sigma = nets.prior(obs)
-        post_mu, post_sigma = nets.posterior(torch.cat([obs, best], dim=-1))
-        z = post_mu + post_sigma * torch.randn(post_mu.shape, device=self.device, generator=g)
-        recon = F.mse_loss(nets.decoder(z), best)
+        with self._autocast():
+            prior_mu, prior_sigma = (x.float() for x in nets.prior(obs))
+            post_mu, post_sigma = (x.float() for x in nets.posterior(torch.cat([obs, best], dim=-1)))
+            z = post_mu + post_sigma * torch.randn(post_mu.shape, device=self.device, generator=g)
+            recon = F.mse_loss(nets.decoder(z).float(), best)
         kl = (
             (
                 torch.log(prior_sigma / post_sigma)
@@ -263,7 +265,8 @@ class HI(OfflineAlgorithm):
             with torch.no_grad():
                 mu, sigma = nets.posterior(torch.cat([obs, action], dim=-1))
                 z_c = mu + sigma * torch.randn(mu.shape, device=self.device, generator=g)
-            critic_loss = F.mse_loss(nets.critic(z_c, action), target)
+            with self._autocast():
+                critic_loss = F.mse_loss(nets.critic(z_c, action).float(), target)
             self.critic_optimizer.zero_grad(set_to_none=True)
             critic_loss.backward()
             self.critic_optimizer.step()

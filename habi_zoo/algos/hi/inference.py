@@ -18,6 +18,7 @@ import torch
 from torch import nn
 
 from habi_zoo.algos.hi.policies import HIPolicy
+from habi_zoo.nn.activations import mish
 
 
 def _linears(seq: nn.Module) -> list[nn.Linear]:
@@ -73,13 +74,13 @@ class HabitKernel:
     def _decide(self, obs: torch.Tensor, noise: torch.Tensor, use_critic: bool) -> torch.Tensor:
         w, h = self.torch_weights, self.hidden
         b, n, latent = noise.shape
-        x = _t_mish(torch.addmm(w["p1_b"], obs, w["p1_w"]))
-        x = _t_mish(torch.addmm(w["p2_b"], x, w["p2_w"]))
+        x = mish(torch.addmm(w["p1_b"], obs, w["p1_w"]))
+        x = mish(torch.addmm(w["p2_b"], x, w["p2_w"]))
         x = torch.addmm(w["p3_b"], x, w["p3_w"])
         sigma = torch.nn.functional.softplus(x[:, latent:]) + self.sigma_min
         z = (x[:, None, :latent] + sigma[:, None, :] * noise).reshape(b * n, latent)
         y = torch.addmm(w["zd_b"], z, w["zd_w"])
-        actions = torch.addmm(w["d2_b"], _t_mish(y[:, :h]), w["d2_w"]).clamp_(-1.0, 1.0)
+        actions = torch.addmm(w["d2_b"], mish(y[:, :h]), w["d2_w"]).clamp_(-1.0, 1.0)
         if not use_critic or n == 1:
             return actions.view(b, n, -1)[:, 0]
         ln = torch.nn.functional.layer_norm
@@ -92,13 +93,6 @@ class HabitKernel:
         )
         q = torch.addmm(w["c4_b"], q, w["c4_w"]).view(b, n)
         return actions.view(b, n, -1)[torch.arange(b), q.argmax(dim=1)]
-
-
-def _t_mish(x: torch.Tensor) -> torch.Tensor:
-    # in place after the first two ops: 0.15 ms on a (500, 256) tensor here, F.mish 0.5 ms
-    e = torch.exp(x.clamp(max=20.0))
-    n = (e + 2.0).mul_(e)
-    return n.div_(n + 2.0).mul_(x)
 
 
 def reference_decide(policy: HIPolicy, obs: torch.Tensor, noise: torch.Tensor, use_critic: bool) -> torch.Tensor:

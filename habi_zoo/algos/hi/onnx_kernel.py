@@ -22,19 +22,17 @@ from torch import nn
 
 from habi_zoo.algos.hi.inference import reference_decide
 from habi_zoo.algos.hi.policies import HIPolicy
+from habi_zoo.nn.activations import mish
 
 Scaling = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 
 
 class _ExportedMish(nn.Module):
-    """Mish as x n / (n + 2) with n = e^x (e^x + 2), which is x tanh(log(1 + e^x)) (x clamped to
-    20 inside e^x, where the ratio is already 1 in float32). ONNX Runtime's Softplus is scalar
-    and its Log slow; this form uses only vectorized kernels."""
+    """Mish in :func:`habi_zoo.nn.activations.mish`'s form: ONNX Runtime's Softplus is scalar and
+    its Log slow; this form uses only vectorized kernels."""
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        e = torch.exp(torch.clamp(x, max=20.0))
-        n = e * (e + 2.0)
-        return x * (n / (n + 2.0))
+        return mish(x)
 
 
 class _ExportedSoftplus(nn.Module):

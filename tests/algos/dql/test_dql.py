@@ -11,7 +11,6 @@ from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.logger import configure
 
 from habi_zoo import DQL
-from habi_zoo.algos.dql.inference import fast_mish
 from habi_zoo.diffusion.sampler import ddpm_sample
 from habi_zoo.envs import make_env
 from habi_zoo.registry import RegistryError
@@ -133,8 +132,6 @@ def test_decision_kernel_matches_the_reference_chain() -> None:
         torch.testing.assert_close(fast, slow, atol=1e-5, rtol=1e-5)
         values = kernel._values(model.policy.critic_target, obs, fast, n)
         torch.testing.assert_close(values, model.policy.critic_target.q_min(obs.repeat_interleave(n, 0), fast))
-    x = torch.linspace(-30, 30, 601)
-    torch.testing.assert_close(fast_mish(x), torch.nn.functional.mish(x), atol=1e-5, rtol=1e-5)
 
 
 def test_propose_is_the_teacher_interface() -> None:

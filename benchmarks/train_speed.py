@@ -226,7 +226,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--baseline", default=DEFAULT_BASELINE, help="git revision to compare against")
     parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--steps", type=int, default=40, help="gradient steps (or labeling batches) per figure")
+    parser.add_argument("--steps", type=int, default=40, help="gradient steps per figure")
+    parser.add_argument("--label-batches", type=int, default=3, help="propose() calls of 256 states per figure")
     parser.add_argument("--emulated-steps", type=int, default=2, help="steps of a bf16 figure without native bf16")
     parser.add_argument("--cases", nargs="*", default=[c for c, _, _ in CASES], choices=[c for c, _, _ in CASES])
     parser.add_argument("--parallelism", action="store_true", help="also: one 2-thread job against two 1-thread jobs")
@@ -250,7 +251,8 @@ def main() -> None:
             figures: dict[tuple[str, str], list[float]] = {}
             for _ in range(args.repeats):
                 for precision in ("fp32", "bf16"):
-                    steps = args.steps if precision == "fp32" or native else args.emulated_steps
+                    steps = args.label_batches if case.startswith("label") else args.steps
+                    steps = steps if precision == "fp32" or native else args.emulated_steps
                     for name, tree in trees.items():
                         value = _result(_start_child(tree, case, precision, steps), tree)
                         if value is not None:

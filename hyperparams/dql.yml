@@ -1,9 +1,10 @@
 # DQL (Diffusion-QL) hyperparameters per task: keys are the fields of habi_zoo.algos.dql.DQLConfig
 # plus n_timesteps (gradient steps). Each entry holds the values of the official DQL repository
 # (main.py; 1 epoch = 1000 steps); the `cpu:` blocks are overrides that fit a 2-core CPU
-# (`--profile cpu`, the default of the zoo scripts). Measured on this machine, one torch thread:
-# the paper-size nets train at about 17 gradient steps/s, 3x128 nets at about 35/s
-# (benchmarks/dql_speed.py, docs/benchmarks.md).
+# (`--profile cpu`, the default of the zoo scripts). Training speed, one torch thread, is in
+# docs/benchmarks.md (benchmarks/train_speed.py). precision stays fp32 in every profile: bf16
+# pays only where bfloat16 matmuls are native (AMX), and its learning parity has not been
+# measured on such a machine yet.
 
 default:
   n_timesteps: 2000000          # 2000 epochs (locomotion)
@@ -26,6 +27,7 @@ default:
   n_candidates: 50
   selection: softmax            # the original: multinomial(softmax(Q_target)), temperature 1
   temperature: 1.0
+  precision: fp32
   cpu:
     n_timesteps: 30000
 

@@ -22,6 +22,7 @@ default:
   n_candidates: 5
   label_candidates: 50
   label_stored: 10
+  precision: fp32               # bf16 only with native bfloat16 matmuls; parity not measured yet
   cpu:
     n_timesteps: 20000
     beta_learning_rate: 0.02

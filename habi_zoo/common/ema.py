@@ -31,10 +31,7 @@ def frozen_weights(module: nn.Module) -> Iterator[None]:
 @torch.no_grad()
 def ema_update(ema_model: nn.Module, model: nn.Module, decay: float) -> None:
     """ema <- decay * ema + (1 - decay) * model, all parameters in one foreach lerp (buffers are copied)."""
-    ema_params: list[torch.Tensor] = list(ema_model.parameters())
-    params: list[torch.Tensor] = list(model.parameters())
-    if len(ema_params) != len(params):
-        raise ValueError(f"EMA model has {len(ema_params)} parameters, the model {len(params)}")
+    ema_params, params = _paired_parameters(ema_model, model)
     torch._foreach_lerp_(ema_params, params, 1.0 - decay)
     for ema_b, b in zip(ema_model.buffers(), model.buffers(), strict=True):
         ema_b.copy_(b)
@@ -43,12 +40,17 @@ def ema_update(ema_model: nn.Module, model: nn.Module, decay: float) -> None:
 @torch.no_grad()
 def polyak_update(target_model: nn.Module, model: nn.Module, tau: float) -> None:
     """target <- (1 - tau) * target + tau * model: Stable-Baselines3's polyak_update, with foreach ops."""
-    targets: list[torch.Tensor] = list(target_model.parameters())
-    params: list[torch.Tensor] = list(model.parameters())
-    if len(targets) != len(params):
-        raise ValueError(f"target model has {len(targets)} parameters, the model {len(params)}")
+    targets, params = _paired_parameters(target_model, model)
     torch._foreach_mul_(targets, 1.0 - tau)
     torch._foreach_add_(targets, params, alpha=tau)
+
+
+def _paired_parameters(copy_: nn.Module, model: nn.Module) -> tuple[list[torch.Tensor], list[torch.Tensor]]:
+    copies: list[torch.Tensor] = list(copy_.parameters())
+    params: list[torch.Tensor] = list(model.parameters())
+    if len(copies) != len(params):
+        raise ValueError(f"the copy has {len(copies)} parameters, the model {len(params)}")
+    return copies, params
 
 
 @torch.no_grad()

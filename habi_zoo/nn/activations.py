@@ -19,7 +19,7 @@ LOW_PRECISION = (torch.bfloat16, torch.float16)
 
 
 def mish(x: torch.Tensor) -> torch.Tensor:
-    """Mish of any shape, without autograd bookkeeping (inference, exported graphs)."""
+    """Mish of any shape and dtype, without autograd bookkeeping (inference kernels, exported graphs)."""
     e = torch.exp(torch.clamp(x, max=EXP_CLAMP))
     n = (e + 2.0).mul_(e)
     return n.div_(n + 2.0).mul_(x)
@@ -53,4 +53,6 @@ class Mish(nn.Mish):
         if torch.is_grad_enabled() and x.requires_grad:
             out: torch.Tensor = _MishFunction.apply(x)
             return out
+        if x.dtype in LOW_PRECISION:  # as the training form: the exp and ratio in float32
+            return mish(x.float()).to(x.dtype)
         return mish(x)

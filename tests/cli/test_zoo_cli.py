@@ -235,3 +235,24 @@ def test_enjoy_records_the_bundled_kitchen_habit_names_its_subtasks_and_samples_
     assert sampled.returncode == 0, sampled.stderr
     other = iio.imread(tmp_path / "s.mp4")
     assert np.abs(other[-1].astype(int) - frames[-1].astype(int)).sum() > 0  # other noise, other motion
+
+
+def test_precision_is_a_training_hyperparameter_of_the_cli(umaze_small: str, tmp_path: Path) -> None:
+    trained = run(
+        tmp_path,
+        "train",
+        "--algo",
+        "dql",
+        "--env",
+        "maze2d-umaze",
+        "-n",
+        "3",
+        "--no-progress",
+        *TINY_HP,
+        "precision=bf16",
+    )
+    assert trained.returncode == 0, trained.stderr
+    model = DQL.load(tmp_path / "logs" / "dql" / "maze2d-umaze_1" / "dql-maze2d-umaze.zip")
+    assert model.config.precision == "bf16" and model.num_timesteps == 3
+    refused = run(tmp_path, "train", "--algo", "dql", "--env", "maze2d-umaze", "--hp", "precision=half")
+    assert refused.returncode != 0 and "precision must be one of fp32, bf16" in refused.stderr

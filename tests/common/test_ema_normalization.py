@@ -1,7 +1,6 @@
 import numpy as np
 import pytest
 import torch
-
 from stable_baselines3.common.utils import polyak_update as sb3_polyak_update
 
 from habi_zoo.common.ema import ema_update, frozen_weights, hard_update, polyak_update

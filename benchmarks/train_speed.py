@@ -12,8 +12,8 @@ Untrained weights on random data of each task's shape: speed does not depend on 
 - DQL: halfcheetah's shape (17 -> 6), 3x256 actor and critics, batch 256.
 - DV: its CPU profile on maze2d's shape (6 -> 2): d_model 128, batch 64.
 - HI: its CPU profile on halfcheetah's shape: latent 256, hidden 256, batch 256, 10 stored candidates.
-- Labeling: ``propose`` on 256 states, DQL (3x256, 50 candidates) and DV (CPU profile, sampler of
-  10 plans x 10 DDIM steps as the bundled teachers, 20 candidates as the HI recipe asks), with
+- Labeling: ``propose`` on 256 states with DQL (3x256, 50 candidates), on 32 with DV (CPU profile,
+  sampler of 10 plans x 10 DDIM steps as the bundled teachers, 20 candidates as the HI recipe asks), with
   each tree's default inference settings (DV: ``bf16_inference=True``), in the fp32 column.
 
 bf16 needs native bfloat16 matmuls (AMX or AVX512-BF16); where they are emulated the bf16 rows
@@ -128,7 +128,7 @@ def measure(case: str, precision: str, steps: int, threads: int = 1) -> float | 
         if precision == "bf16":  # the sampler's precision is bf16_inference's, left at its default
             return None
         dv = DV("MlpPolicy", _random_dataset(6, 2), seed=0, **profile, n_candidates=10, sampling_steps=10)
-        return _states_per_second(dv, 6, 20, steps)
+        return _states_per_second(dv, 6, 20, steps, batch=32)  # an emulated-bf16 batch of 256 takes minutes
     if case == "hi":
         kwargs = _precision_kwargs(HI.config_class, precision)
         if kwargs is None:
@@ -147,8 +147,8 @@ def measure(case: str, precision: str, steps: int, threads: int = 1) -> float | 
     raise ValueError(f"unknown case {case!r}")
 
 
-def _states_per_second(teacher: Any, obs_dim: int, n: int, batches: int) -> float:
-    states = np.random.default_rng(0).normal(size=(256, obs_dim)).astype(np.float32)
+def _states_per_second(teacher: Any, obs_dim: int, n: int, batches: int, batch: int = 256) -> float:
+    states = np.random.default_rng(0).normal(size=(batch, obs_dim)).astype(np.float32)
     teacher.propose(states, n)  # warm-up
     start = time.perf_counter()
     for _ in range(batches):

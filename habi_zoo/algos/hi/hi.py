@@ -262,8 +262,8 @@ class HI(OfflineAlgorithm):
             k = data["candidates"].shape[1]
             pick = torch.randint(0, k, (cfg.batch_size,), device=self.device, generator=g)
             action, target = data["candidates"][idx, pick], data["values"][idx, pick]
-            with torch.no_grad():
-                mu, sigma = nets.posterior(torch.cat([obs, action], dim=-1))
+            with torch.no_grad(), self._autocast():
+                mu, sigma = (x.float() for x in nets.posterior(torch.cat([obs, action], dim=-1)))
                 z_c = mu + sigma * torch.randn(mu.shape, device=self.device, generator=g)
             with self._autocast():
                 critic_loss = F.mse_loss(nets.critic(z_c, action).float(), target)

@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 from habi_zoo.data.dataset import OfflineDataset
+from habi_zoo.data.tasks import PaperScoring, get_task
 
 
 def reference_scores(task_or_dataset: str | OfflineDataset | Any) -> tuple[float, float]:
@@ -40,6 +41,30 @@ def normalized_score(task_or_dataset: str | OfflineDataset | Any, returns: Any) 
     return 100.0 * (np.asarray(returns, dtype=np.float64) - lo) / (hi - lo)
 
 
+def paper_return(scoring: PaperScoring, rewards: Any) -> float:
+    """One episode's raw value by the paper's metric, from its per-step rewards (T,)."""
+    rewards = np.asarray(rewards, dtype=np.float64)
+    if scoring.metric == "steps_after_first_arrival":
+        arrived = np.flatnonzero(rewards > 0)
+        return float(len(rewards) - arrived[0]) if arrived.size else 0.0
+    total = float(rewards.sum())
+    return float(np.clip(total, *scoring.clip)) if scoring.clip is not None else total
+
+
+def paper_scores(task: str, episode_rewards: list[Any]) -> np.ndarray | None:
+    """Per episode, the paper's score: 100 * (paper_return - ref_min) / (ref_max - ref_min) on the
+    paper's references (:class:`~habi_zoo.data.tasks.PaperScoring`); None for a task without one."""
+    scoring = get_task(task).paper_scoring
+    if scoring is None:
+        return None
+    raw = np.array([paper_return(scoring, rewards) for rewards in episode_rewards])
+    return 100.0 * (raw - scoring.ref_min) / (scoring.ref_max - scoring.ref_min)
+
+
+EPISODE_NOISE = "episode streams: NoiseStreams.for_episodes(seed + i)"
+"""How a deterministic evaluation draws its noise (recorded in every eval row)."""
+
+
 @dataclass
 class EvalResult:
     """Episode statistics of one model on one task (fixed seeds: episode i starts with seed + i)."""
@@ -54,6 +79,8 @@ class EvalResult:
     decision_seconds: float
     action_digests: list[str] | None = None
     """Per episode, a sha256 of every action taken: equal digests mean the very same episode."""
+    rewards: list[np.ndarray] | None = None
+    """Per episode, the reward of every step (T_i,)."""
 
     @property
     def mean_return(self) -> float:
@@ -77,6 +104,11 @@ class EvalResult:
         if scores is not None:
             out["normalized_score"] = float(scores.mean())
             out["normalized_score_se"] = float(scores.std() / np.sqrt(len(scores)))
+        paper = paper_scores(self.task, self.rewards) if self.rewards is not None else None
+        if paper is not None:
+            out["paper_score"] = float(paper.mean())
+            out["paper_score_se"] = float(paper.std() / np.sqrt(len(paper)))
+            out["paper_metric"] = get_task(self.task).paper_scoring.source  # type: ignore[union-attr]
         return out
 
 
@@ -92,40 +124,53 @@ def evaluate(
 ) -> EvalResult:
     """Run ``episodes`` episodes of ``model.predict`` in ``n_envs`` copies of the task's eval env.
 
-    Episode i is reset with ``seed + i``, whatever env runs it. Observations of the active envs
-    are batched into one ``predict`` call per step. With one env the model's sampler is also
-    reseeded with ``seed + i`` at each episode start, so every episode's numbers depend on its seed
-    alone: a split of the episodes over processes (habi_zoo.distributed) gives the same returns.
-    With several envs the sampler's noise is shared by the batch, so returns also depend on n_envs.
+    Episode i is reset with ``seed + i``, whatever env runs it, and observations of the active
+    envs are batched into one ``predict`` call per step.
+
+    - ``deterministic=True``: episode i draws its sampler noise from its own stream, seeded from
+      ``seed + i`` (:meth:`~habi_zoo.common.noise.NoiseStreams.for_episodes`). Each episode then depends on its
+      seed alone: episodes are independent, and the same whatever ``n_envs`` or split over
+      processes (habi_zoo.distributed) plays them.
+    - ``deterministic=False``: the model's own generator, seeded once with ``seed``, serves the
+      whole batch (``predict()`` as a user loop calls it); episodes then depend on ``n_envs``.
+
+    A model without a ``noise`` argument (e.g. a Stable-Baselines3 policy) is called plainly.
     """
     import hashlib
     import time
 
     from tqdm.auto import tqdm
 
+    from habi_zoo.common.base_class import OfflineAlgorithm
+    from habi_zoo.common.noise import NoiseStreams
     from habi_zoo.envs import make_env
 
     if episodes < 1 or n_envs < 1:
         raise ValueError(f"episodes and n_envs must be >= 1, got {episodes} and {n_envs}")
     envs = [make_env(task) for _ in range(min(n_envs, episodes))]
     returns: list[float] = [0.0] * episodes
+    rewards: list[list[float]] = [[] for _ in range(episodes)]
     successes: list[bool] = [False] * episodes
     digests = [hashlib.sha256() for _ in range(episodes)]
     saw_success = False
     running: dict[int, tuple[int, Any]] = {}  # env index -> (episode, last observation)
+    episode_noise = deterministic and isinstance(model, OfflineAlgorithm)
+    streams: dict[int, NoiseStreams] = {}  # env index -> its episode's stream
     next_episode, decisions, seconds = 0, 0, 0.0
     bar = tqdm(total=episodes, desc=f"evaluating {name}", unit="episode", disable=not progress)
 
     def start(env_index: int) -> None:
         nonlocal next_episode
-        if len(envs) == 1 and hasattr(model, "set_random_seed"):
-            model.set_random_seed(seed + next_episode)
+        if episode_noise:
+            streams[env_index] = NoiseStreams.for_episodes([seed + next_episode])
         obs, _ = envs[env_index].reset(seed=seed + next_episode)
         running[env_index] = (next_episode, obs)
         next_episode += 1
 
     if hasattr(model, "warm_up"):
         model.warm_up(len(envs))  # e.g. HI's ONNX exports: seconds that are not decisions
+    if not deterministic and hasattr(model, "set_random_seed"):
+        model.set_random_seed(seed)
     try:
         for i in range(len(envs)):
             start(i)
@@ -134,7 +179,11 @@ def evaluate(
             observations = [running[i][1] for i in order]
             batch = _stack(observations)
             tic = time.perf_counter()
-            actions, _ = model.predict(batch, deterministic=deterministic)
+            if episode_noise:
+                noise = NoiseStreams([g for i in order for g in streams[i].generators])
+                actions, _ = model.predict(batch, deterministic=True, noise=noise)
+            else:
+                actions, _ = model.predict(batch, deterministic=deterministic)
             seconds += time.perf_counter() - tic
             decisions += len(order)
             for row, i in enumerate(order):
@@ -142,6 +191,7 @@ def evaluate(
                 digests[episode].update(np.ascontiguousarray(actions[row], dtype=np.float32).tobytes())
                 obs, reward, terminated, truncated, info = envs[i].step(actions[row])
                 returns[episode] += float(reward)
+                rewards[episode].append(float(reward))
                 if "success" in info:
                     saw_success = True
                     successes[episode] = successes[episode] or bool(info["success"])
@@ -167,6 +217,7 @@ def evaluate(
         decisions,
         seconds,
         [d.hexdigest()[:16] for d in digests],
+        [np.asarray(r, dtype=np.float32) for r in rewards],
     )
 
 

@@ -277,3 +277,18 @@ def bundle(
     entry.budget, entry.results = budget, results
     save_registry(entries, registry)
     return entry
+
+
+def record_results(name: str, results: dict[str, Any], registry: Path | None = None) -> Entry:
+    """Replace the ``results`` of a bundled entry (a re-evaluation of the same file); its ``note`` stays."""
+    registry = registry or registry_path()
+    entries = load_registry(registry)
+    if name not in entries:
+        raise RegistryError(f"{name!r} is not in {registry}.{did_you_mean(name, entries)}")
+    entry = entries[name]
+    if entry.status != "bundled":
+        raise RegistryError(f"{name!r} is {entry.status}, not bundled: record results with `habi-zoo bundle NAME FILE`")
+    note = (entry.results or {}).get("note")
+    entry.results = results | ({"note": note} if note and "note" not in results else {})
+    save_registry(entries, registry)
+    return entry

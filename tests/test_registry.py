@@ -240,3 +240,20 @@ def test_bundle_records_file_budget_and_results_and_refuses_mismatches(
     with pytest.raises(RegistryError, match="not in"):
         bundle("dql-maze2d-umase", tmp_path / "run.zip", None, None, registry, tmp_path / "zoo")
     assert registry.read_text() == before  # nothing recorded by a refused bundle
+
+    from habi_zoo.registry import record_results
+
+    bundle(
+        NAME,
+        tmp_path / "run.zip",
+        results | {"note": "how it was trained"},
+        {"gradient_steps": 5},
+        registry,
+        tmp_path / "zoo",
+    )
+    again = record_results(NAME, {"normalized_score": 20.0, "episodes": 100}, registry)  # a re-evaluation
+    saved = load_registry(registry)[NAME]
+    assert saved.results == {"normalized_score": 20.0, "episodes": 100, "note": "how it was trained"}
+    assert saved.sha256 == entry.sha256 and saved.budget == {"gradient_steps": 5} and again.results == saved.results
+    with pytest.raises(RegistryError, match="not bundled"):
+        record_results("hi-kitchen-partial", {"normalized_score": 1.0}, registry)

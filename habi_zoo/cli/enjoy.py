@@ -42,6 +42,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.episodes < 1:
         parser.error("--episodes must be >= 1")
     from habi_zoo.algos import load_model
+    from habi_zoo.common.noise import NoiseStreams
     from habi_zoo.envs import make_env
 
     try:
@@ -66,11 +67,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         for episode in range(args.episodes):
             obs, _ = env.reset(seed=args.seed + episode)
+            # the episode's own noise, as habi-zoo eval plays it (--stochastic: the model's generator)
+            noise = None if args.stochastic else NoiseStreams.for_episodes([args.seed + episode])
             if args.stochastic:
                 model.set_random_seed(args.seed + episode)
             total, steps, done = 0.0, 0, False
             while not done:
-                action, _ = model.predict(obs, deterministic=not args.stochastic)
+                action, _ = model.predict(obs, deterministic=not args.stochastic, noise=noise)
                 obs, reward, terminated, truncated, info = env.step(action)
                 total += float(reward)
                 steps += 1

@@ -64,9 +64,9 @@ def evaluate_models(
     sampler: dict[str, Any] | None = None,
 ) -> list[dict[str, Any]]:
     """One summary row per model. With ``use_ray`` (a local Ray) or ``ray_address`` the episodes are
-    split over Ray workers; the returns equal the single process's with ``n_envs=1``."""
+    split over Ray workers; each episode is the single process's."""
     from habi_zoo.algos import load_model
-    from habi_zoo.evaluation import evaluate
+    from habi_zoo.evaluation import EPISODE_NOISE, evaluate
 
     rows = []
     for name in names:
@@ -88,6 +88,7 @@ def evaluate_models(
             result.summary(scores)
             | {"algo": model.algorithm_name, "n_candidates": getattr(model, "n_candidates", None)}
             | {"sampler": model._sampler_settings(), "seed": seed, "n_envs": n_envs, "deterministic": deterministic}
+            | {"noise": EPISODE_NOISE if deterministic else f"model generator (seeded {seed})"}
             | {"returns": result.returns, "action_digests": result.action_digests}
         )
     return rows
@@ -110,16 +111,27 @@ def model_scores(model: Any, returns: list[float]) -> Any:
 
 
 def format_table(rows: list[dict[str, Any]]) -> str:
+    """Markdown table of the rows; a footnote explains the paper's-metric column when it is there."""
     lines = [
-        "| model | algo | task | dataset | episodes | normalized score | raw return | success | decisions/s |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| model | algo | task | dataset | episodes | normalized score | paper's metric* | raw return | success "
+        "| decisions/s |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         score = f"{r['normalized_score']:.1f} +- {r['normalized_score_se']:.1f}" if "normalized_score" in r else "n/a"
+        paper = f"{r['paper_score']:.1f} +- {r['paper_score_se']:.1f}" if "paper_score" in r else "-"
         success = f"{100 * r['success_rate']:.0f}%" if r["success_rate"] is not None else "-"
         lines.append(
-            f"| {r['name']} | {r['algo']} | {r['task']} | {r['dataset_id']} | {r['episodes']} | {score} "
+            f"| {r['name']} | {r['algo']} | {r['task']} | {r['dataset_id']} | {r['episodes']} | {score} | {paper} "
             f"| {r['mean_return']:.1f} +- {r['return_se']:.1f} | {success} | {r['decisions_per_second']:,.1f} |"
+        )
+    metrics = sorted({f"{r['task']}: {r['paper_metric']}" for r in rows if "paper_metric" in r})
+    if metrics:
+        lines.append("")
+        lines.append(
+            "*the Habi paper's scoring applied to these episodes (" + "; ".join(metrics) + "). "
+            "The normalized score uses the training dataset's own references. Neither column is a D4RL result "
+            "unless the dataset is D4RL's."
         )
     return "\n".join(lines)
 

@@ -73,10 +73,20 @@ def eval_results(path: Path, name: str | None = None) -> dict[str, Any]:
     if len(rows) != 1:
         raise ValueError(f"{path} has {len(rows)} rows; name the model to take with --eval-name")
     r = rows[0]
-    keep = ("normalized_score", "normalized_score_se", "mean_return", "return_se", "success_rate", "episodes")
+    keep = (
+        "normalized_score",
+        "normalized_score_se",
+        "paper_score",
+        "paper_score_se",
+        "paper_metric",
+        "mean_return",
+        "return_se",
+        "success_rate",
+        "episodes",
+    )
     out: dict[str, Any] = {k: (round(r[k], 3) if isinstance(r[k], float) else r[k]) for k in keep if k in r}
     out["decisions_per_second"] = round(float(r["decisions_per_second"]), 1)
-    for key in ("seed", "n_envs", "sampler", "dataset_id"):
+    for key in ("seed", "n_envs", "deterministic", "noise", "sampler", "dataset_id"):
         if key in r:
             out[key] = r[key]
     return out
@@ -88,7 +98,12 @@ def bundle_main(argv: Sequence[str] | None = None) -> int:
         description="Copy a trained checkpoint into zoo/ and record its sha256, budget and results.",
     )
     parser.add_argument("name", help="registry name, e.g. hi-maze2d-umaze")
-    parser.add_argument("file", type=Path, help="the trained checkpoint (.zip)")
+    parser.add_argument(
+        "file",
+        type=Path,
+        nargs="?",
+        help="the trained checkpoint (.zip); without it, re-record the bundled file's results",
+    )
     parser.add_argument("--eval", type=Path, help="`habi-zoo eval --json` output with this checkpoint's row")
     parser.add_argument("--eval-name", help="which row of --eval (default: the one named like FILE, or the only one)")
     parser.add_argument(
@@ -98,10 +113,14 @@ def bundle_main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--note", help="a sentence stored with the results")
     args = parser.parse_args(argv)
     from habi_zoo.cli.train import parse_overrides
-    from habi_zoo.registry import bundle
+    from habi_zoo.registry import bundle, record_results
 
     try:
-        results = eval_results(args.eval, args.eval_name or str(args.file)) if args.eval else None
+        results = (
+            eval_results(args.eval, args.eval_name or (str(args.file) if args.file else args.name))
+            if args.eval
+            else None
+        )
         for item in args.extra_eval:
             label, _, path = item.partition("=")
             if not path:
@@ -109,6 +128,12 @@ def bundle_main(argv: Sequence[str] | None = None) -> int:
             results = (results or {}) | {label: eval_results(Path(path))}
         if args.note:
             results = (results or {}) | {"note": args.note}
+        if args.file is None:
+            if results is None or args.budget:
+                parser.error("without FILE, give --eval (the bundled file's new results) and no --budget")
+            record_results(args.name, results)
+            print(f"recorded new results of {args.name}")
+            return 0
         entry = bundle(args.name, args.file, results, parse_overrides(args.budget) or None)
     except (RegistryError, ValueError, OSError, KeyError) as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -32,6 +32,7 @@ from torch import nn
 
 from habi_zoo.common.checkpoint import CheckpointError, load_state_strict, read_checkpoint, write_checkpoint
 from habi_zoo.common.config import AlgoConfig
+from habi_zoo.common.noise import FixedStream, NoiseSource, NoiseStreams, SharedStream
 from habi_zoo.common.normalization import GaussianNormalizer
 from habi_zoo.common.policies import ObservationAdapter
 from habi_zoo.common.precision import training_autocast, warn_if_emulated
@@ -217,6 +218,7 @@ class OfflineAlgorithm(BaseAlgorithm):
         self.set_random_seed(self.seed)
         self._generator = torch.Generator(device=self.device)
         self._generator.manual_seed(self._base_seed)
+        self._fixed_stream = FixedStream(self._base_seed)
         self._build()
 
     @property
@@ -241,11 +243,16 @@ class OfflineAlgorithm(BaseAlgorithm):
         return training_autocast(self.config.precision, self.device)
 
     @abstractmethod
-    def _predict_normalized(self, obs: torch.Tensor, deterministic: bool) -> torch.Tensor:
-        """Normalized observations (B, obs_dim) -> actions in [-1, 1] (B, act_dim)."""
+    def _predict_normalized(self, obs: torch.Tensor, noise: NoiseSource) -> torch.Tensor:
+        """Normalized observations (B, obs_dim) -> actions in [-1, 1] (B, act_dim); every random
+        number is drawn from ``noise`` (B rows)."""
 
     def _sampler_settings(self) -> dict[str, Any]:
         """Inference settings saved in the checkpoint (e.g. the number of candidates)."""
+        return {}
+
+    def _sampler_choices(self) -> dict[str, tuple[str, ...]]:
+        """The allowed values of the text-valued inference settings."""
         return {}
 
     def warm_up(self, max_batch: int = 1) -> None:
@@ -271,6 +278,9 @@ class OfflineAlgorithm(BaseAlgorithm):
                 raise ValueError(
                     f"inference setting {key!r} must be like {current!r} (positive numbers), got {value!r}"
                 )
+            choices = self._sampler_choices().get(key)
+            if choices is not None and value not in choices:
+                raise ValueError(f"inference setting {key!r} must be one of {', '.join(choices)}, got {value!r}")
             setattr(self, key, float(value) if isinstance(current, float) else value)
 
     # ---- predict ----------------------------------------------------------------------------
@@ -281,23 +291,41 @@ class OfflineAlgorithm(BaseAlgorithm):
         state: Any = None,
         episode_start: Any = None,
         deterministic: bool = False,
+        *,
+        noise: NoiseStreams | None = None,
     ) -> tuple[np.ndarray, Any]:
         """Actions for one observation or a batch: ``(action, state)``, clipped to the action space.
 
         A single observation gives (act_dim,), a batch of n gives (n, act_dim). Wrong shapes,
-        missing keys, NaN or inf raise ValueError. ``deterministic=True`` restarts the sampler
-        from the model's seed, so the same observation always gets the same action.
+        missing keys, NaN or inf raise ValueError. Where the sampler's random numbers come from:
+
+        - ``noise``: a :class:`~habi_zoo.common.noise.NoiseStreams` with one stream per row (e.g.
+          one per episode, seeded with the episode's seed); each call advances them;
+        - else ``deterministic=True``: every row restarts from the model's seed, so the same
+          observation always gets the same action, alone or in any batch;
+        - else the model's own generator (``set_random_seed``), one draw for the whole batch.
         """
         batch, single = self.adapter.to_batch(observation)
+        source = self._noise_source(batch.shape[0], deterministic, noise)
         normalized = (batch - self.obs_normalizer.mean) / self.obs_normalizer.std
-        if deterministic:
-            self._generator.manual_seed(self._base_seed)
         with torch.inference_mode():
-            scaled = self._predict_normalized(torch.from_numpy(normalized).to(self.device), deterministic)
+            scaled = self._predict_normalized(torch.from_numpy(normalized).to(self.device), source)
         actions = self.unscale_action(scaled.float().cpu().numpy())
         np.clip(actions, self._act_low, self._act_high, out=actions)
         actions = actions.reshape(-1, *self.action_space.shape)
         return (actions[0] if single else actions), state
+
+    def _noise_source(self, batch: int, deterministic: bool, noise: NoiseStreams | None) -> NoiseSource:
+        """The source of a ``predict`` call's random numbers (see :meth:`predict`)."""
+        if noise is not None:
+            if not isinstance(noise, NoiseStreams):
+                raise TypeError(f"noise must be a habi_zoo.common.noise.NoiseStreams, got {type(noise).__name__}")
+            if len(noise) != batch:
+                raise ValueError(f"noise has {len(noise)} streams for a batch of {batch} observations")
+            return noise
+        if deterministic:
+            return self._fixed_stream.restart(batch)
+        return SharedStream(self._generator, batch)
 
     def _teacher_batch(self, obs_batch: np.ndarray) -> torch.Tensor:
         """Flat observations (B, obs_dim) in observation units -> normalized tensor (for ``propose``)."""
@@ -392,7 +420,15 @@ class OfflineAlgorithm(BaseAlgorithm):
             "teacher_name": self.teacher_name,
             "seed": self.seed,
             "num_timesteps": self.num_timesteps,
+            **self._extra_checkpoint_fields(),
         }
+
+    def _extra_checkpoint_fields(self) -> dict[str, Any]:
+        """An algorithm's own header fields (JSON values), restored by :meth:`_restore_extra_fields`."""
+        return {}
+
+    def _restore_extra_fields(self, config: dict[str, Any]) -> None:
+        """Read back what :meth:`_extra_checkpoint_fields` wrote (absent in older checkpoints)."""
 
     def save(self, path: str | os.PathLike[str], exclude: Any = None, include: Any = None) -> None:  # type: ignore[override]
         """Write the checkpoint zip (``.zip`` is added to a name without suffix)."""
@@ -462,6 +498,7 @@ class OfflineAlgorithm(BaseAlgorithm):
         model.dataset_ref_scores = (float(refs[0]), float(refs[1])) if refs else None
         model.task_name = config.get("task")
         model._setup_model()
+        model._restore_extra_fields(config)
         load_state_strict(model.policy, tensors, str(path))
         model.policy.to(model.device)
         model.policy.eval()

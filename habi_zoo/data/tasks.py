@@ -58,6 +58,28 @@ class ReferenceScores:
     published_max: float | None = None
 
 
+PAPER_METRICS = ("return", "steps_after_first_arrival")
+
+
+@dataclass(frozen=True)
+class PaperScoring:
+    """How the Habi paper (and the DV and Habi code it builds on) score a task's episodes, so that
+    a score computed their way can stand beside ours. It is the paper's *metric* on our episodes
+    and data: not a D4RL result."""
+
+    metric: str
+    """``return``: the summed reward, clipped to ``clip``; ``steps_after_first_arrival``: the
+    steps from the first rewarded step to the episode's end (maze2d in the DV and Habi code)."""
+    ref_min: float
+    ref_max: float
+    source: str
+    clip: tuple[float, float] | None = None
+
+    def __post_init__(self) -> None:
+        if self.metric not in PAPER_METRICS:
+            raise ValueError(f"metric must be one of {PAPER_METRICS}, got {self.metric!r}")
+
+
 @dataclass(frozen=True)
 class Task:
     """One task of the paper's tables."""
@@ -80,6 +102,7 @@ class Task:
     """Kwargs of the env the data was collected in (used by the sample-dataset collector)."""
     data_status: str = ""
     """What can be had here: regenerated, or why not."""
+    paper_scoring: PaperScoring | None = None
 
     @property
     def regenerable(self) -> bool:
@@ -99,6 +122,8 @@ def _frozen(kwargs: dict[str, Any]) -> MappingProxyType[str, Any]:
 def _maze2d_tasks() -> list[Task]:
     # Minari's published reference scores for D4RL/pointmaze/*-v2 (100 episodes each).
     published = {"umaze": (13.49, 218.70), "medium": (17.66, 361.05), "large": (3.55, 462.26)}
+    # D4RL maze2d-v1's reference scores (d4rl/infos.py), which the paper normalizes with.
+    d4rl_v1 = {"umaze": (23.85, 161.86), "medium": (13.13, 277.39), "large": (6.7, 273.99)}
     horizons = {"umaze": 300, "medium": 600, "large": 800}
     env_ids = {"umaze": "PointMaze_UMaze-v3", "medium": "PointMaze_Medium-v3", "large": "PointMaze_Large-v3"}
     tasks = []
@@ -130,6 +155,11 @@ def _maze2d_tasks() -> list[Task]:
                     {"continuing_task": True, "reset_target": True, "max_episode_steps": 1_000_000}
                 ),
                 data_status="regenerated here with Minari's recipe (DFS waypoint controller, 1M steps)",
+                paper_scoring=PaperScoring(
+                    "steps_after_first_arrival",
+                    *d4rl_v1[maze],
+                    f"steps after the first arrival, on D4RL maze2d-{maze}-v1's references",
+                ),
             )
         )
     return tasks
@@ -167,6 +197,7 @@ def _locomotion_tasks() -> list[Task]:
                     ),
                     data_status="regenerated here by D4RL's procedure on the -v5 env (SAC stopped at the "
                     "medium level, its replay buffer, medium + TQC expert rollouts)",
+                    paper_scoring=PaperScoring("return", ref_min, ref_max, "D4RL's references (d4rl/infos.py)"),
                 )
             )
     return tasks
@@ -215,6 +246,7 @@ def _kitchen_task(level: str, subtasks: list[str], horizon: int, scripted: bool)
             }
         ),
         data_status=status,
+        paper_scoring=PaperScoring("return", 0.0, 4.0, "sub-tasks done x 25", clip=(0.0, 4.0)),
     )
 
 
@@ -247,6 +279,7 @@ def _antmaze_tasks() -> list[Task]:
                 reference_scores=ReferenceScores("D4RL: 0 and 1 (success)", 0.0, 1.0),
                 data_env_kwargs=_frozen(kwargs),
                 data_status="not possible offline: Farama's goal-reaching ant expert is unavailable",
+                paper_scoring=PaperScoring("return", 0.0, 1.0, "success x 100", clip=(0.0, 1.0)),
             )
         )
     return tasks

@@ -53,13 +53,19 @@ def ddim_sample(
     generator: torch.Generator | None = None,
     temperature: float = 1.0,
     device: torch.device | str = "cpu",
+    noise: torch.Tensor | None = None,
 ) -> torch.Tensor:
     """Deterministic DDIM from t=1 to t_min on a uniform grid of ``n_steps`` steps.
 
     ``fixed`` / ``mask`` inpaint known entries (DV's current state as the first plan token) before
-    every model call and in the result. ``temperature`` scales the initial noise.
+    every model call and in the result. The initial sample is ``temperature * noise``, ``noise``
+    (``shape``) drawn from ``generator`` when not given.
     """
-    x = temperature * torch.randn(shape, device=device, generator=generator)
+    if noise is None:
+        noise = torch.randn(shape, device=device, generator=generator)
+    elif tuple(noise.shape) != tuple(shape):
+        raise ValueError(f"noise must have shape {tuple(shape)}, got {tuple(noise.shape)}")
+    x = temperature * noise
     grid = torch.linspace(1.0, schedule.t_min, n_steps + 1, device=device)
     alphas, sigmas = schedule.alpha(grid), schedule.sigma(grid)
     for i in range(n_steps):

@@ -1,12 +1,14 @@
 """Evaluation split over Ray workers: contiguous blocks of episodes, merged in episode order.
 
-Episode i is still reset (and, with one env per worker, its sampler reseeded) with ``seed + i``,
-so the merged returns equal a single-process ``habi_zoo.evaluation.evaluate`` with ``n_envs=1``.
+Episode i is still reset, and its noise stream seeded, with ``seed + i``, so the merged episodes
+equal a single-process ``habi_zoo.evaluation.evaluate`` of the same episodes, with any ``n_envs``.
 """
 
 from __future__ import annotations
 
 from typing import Any
+
+import numpy as np
 
 from habi_zoo.distributed.runtime import connect
 from habi_zoo.evaluation import EvalResult
@@ -44,6 +46,7 @@ def _evaluate_block(
         "decisions": result.decisions,
         "seconds": result.decision_seconds,
         "digests": result.action_digests,
+        "rewards": [r.tolist() for r in result.rewards or []],
         "dataset_id": result.dataset_id,
     }
 
@@ -87,4 +90,5 @@ def distributed_evaluate(
         sum(part["decisions"] for part in parts),
         sum(part["seconds"] for part in parts),
         [d for part in parts for d in part["digests"]],
+        [np.asarray(r, dtype=np.float32) for part in parts for r in part["rewards"]],
     )

@@ -130,7 +130,7 @@ def run_job(job: SweepJob, folder: str, threads: int = 1) -> dict[str, Any]:
 
     from habi_zoo.algos import load_model
     from habi_zoo.cli.evaluate import model_scores
-    from habi_zoo.evaluation import evaluate
+    from habi_zoo.evaluation import evaluate, paper_scores
 
     torch.set_num_threads(max(1, threads))
     root = Path(folder)
@@ -150,6 +150,7 @@ def run_job(job: SweepJob, folder: str, threads: int = 1) -> dict[str, Any]:
     model = load_model(str(final))
     result = evaluate(model, job.task, job.episodes, job.n_envs, job.eval_seed, True, name=final.name)
     scores = model_scores(model, result.returns)
+    paper = paper_scores(job.task, result.rewards) if result.rewards is not None else None
     attempts = (root / "attempts.jsonl").read_text().count("\n")
     out = {
         "job": job.settings(),
@@ -159,6 +160,7 @@ def run_job(job: SweepJob, folder: str, threads: int = 1) -> dict[str, Any]:
         "dataset_id": result.dataset_id,
         "returns": result.returns,
         "normalized_scores": None if scores is None else [float(s) for s in scores],
+        "paper_scores": None if paper is None else [float(s) for s in paper],
         "decisions_per_second": result.decisions / max(result.decision_seconds, 1e-12),
         "action_digests": result.action_digests,
         "attempts": attempts,
@@ -277,32 +279,38 @@ def aggregate(results: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
             "return_se": float(returns.std() / np.sqrt(returns.size)),
             "decisions_per_second": float(np.mean([r["decisions_per_second"] for r in members])),
         }
-        if all(r["normalized_scores"] is not None for r in members):
-            per_seed = np.asarray([np.mean(r["normalized_scores"]) for r in members])
-            pooled = np.concatenate([np.asarray(r["normalized_scores"], np.float64) for r in members])
-            row |= {
-                "seed_scores": per_seed.tolist(),
-                "score_mean": float(per_seed.mean()),
-                "score_se_seeds": float(per_seed.std() / np.sqrt(per_seed.size)),
-                "score_se_episodes": float(pooled.std() / np.sqrt(pooled.size)),
-            }
+        for key, prefix in (("normalized_scores", ""), ("paper_scores", "paper_")):
+            if all(r.get(key) is not None for r in members):
+                per_seed = np.asarray([np.mean(r[key]) for r in members])
+                pooled = np.concatenate([np.asarray(r[key], np.float64) for r in members])
+                row |= {
+                    f"{prefix}seed_scores": per_seed.tolist(),
+                    f"{prefix}score_mean": float(per_seed.mean()),
+                    f"{prefix}score_se_seeds": float(per_seed.std() / np.sqrt(per_seed.size)),
+                    f"{prefix}score_se_episodes": float(pooled.std() / np.sqrt(pooled.size)),
+                }
         rows.append(row)
     return rows
 
 
 def format_sweep_table(rows: Sequence[dict[str, Any]], failures: Sequence[tuple[SweepJob, str]] = ()) -> str:
+    """Markdown: per (algo, task) the score over seeds (+- SE of the seeds' means, their range, +- SE
+    of the pooled episodes) and the paper's metric likewise where the task has one."""
     lines = [
-        "| algo | task | dataset | seeds | episodes | score +- SE (seeds) | +- SE (episodes) "
-        "| raw return | decisions/s |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| algo | task | dataset | seeds | episodes | score +- SE (seeds) | seed range | +- SE (episodes) "
+        "| paper's metric +- SE (seeds) | raw return | decisions/s |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         score = f"{r['score_mean']:.1f} +- {r['score_se_seeds']:.1f}" if "score_mean" in r else "n/a"
+        spread = f"{min(r['seed_scores']):.1f} to {max(r['seed_scores']):.1f}" if "score_mean" in r else "n/a"
         pooled = f"+- {r['score_se_episodes']:.1f}" if "score_mean" in r else "n/a"
+        paper = f"{r['paper_score_mean']:.1f} +- {r['paper_score_se_seeds']:.1f}" if "paper_score_mean" in r else "-"
         seeds = ",".join(str(s) for s in r["seeds"])
         lines.append(
-            f"| {r['algo']} | {r['task']} | {r['dataset_id']} | {seeds} | {r['episodes']} | {score} | {pooled} "
-            f"| {r['mean_return']:.1f} +- {r['return_se']:.1f} | {r['decisions_per_second']:,.0f} |"
+            f"| {r['algo']} | {r['task']} | {r['dataset_id']} | {seeds} | {r['episodes']} | {score} | {spread} "
+            f"| {pooled} | {paper} | {r['mean_return']:.1f} +- {r['return_se']:.1f} "
+            f"| {r['decisions_per_second']:,.0f} |"
         )
     for job, why in failures:
         lines.append(f"\nFAILED: {job.folder_name}: {why}")

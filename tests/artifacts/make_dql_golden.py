@@ -1,9 +1,13 @@
-"""Writes the golden DQL checkpoint and its expected actions (run once; the files are committed).
+"""Writes the golden DQL checkpoint and its expected actions (the files are committed).
 
-python tests/artifacts/make_dql_golden.py
+    python tests/artifacts/make_dql_golden.py                  # train and save a new checkpoint
+    python tests/artifacts/make_dql_golden.py --actions-only   # re-record the committed one's actions
+
+``--actions-only`` is for a deliberate change of what ``predict`` returns; the checkpoint stays.
 """
 
 import json
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -15,12 +19,18 @@ from tests.algos.dql.helpers import TINY, dict_dataset
 HERE = Path(__file__).parent
 
 
-def main() -> None:
+def train() -> DQL:
+    model = DQL("MlpPolicy", dict_dataset(), seed=7, **TINY)
+    return model.learn(50, log_interval=0)
+
+
+def main(actions_only: bool = False) -> None:
     torch.set_num_threads(1)
-    data = dict_dataset()
-    model = DQL("MlpPolicy", data, seed=7, **TINY)
-    model.learn(50, log_interval=0)
-    model.save(HERE / "dql_golden.zip")
+    if actions_only:
+        model = DQL.load(HERE / "dql_golden.zip")
+    else:
+        model = train()
+        model.save(HERE / "dql_golden.zip")
     rng = np.random.default_rng(1)
     observations = {"observation": rng.normal(size=(4, 3)).tolist(), "desired_goal": rng.normal(size=(4, 2)).tolist()}
     actions, _ = model.predict({k: np.asarray(v) for k, v in observations.items()}, deterministic=True)
@@ -30,4 +40,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    main(actions_only="--actions-only" in sys.argv[1:])

@@ -1,9 +1,13 @@
-"""Writes the golden HI checkpoint and its expected actions (run once; the files are committed).
+"""Writes the golden HI checkpoint and its expected actions (the files are committed).
 
-python tests/artifacts/make_hi_golden.py
+    python tests/artifacts/make_hi_golden.py                  # train and save a new checkpoint
+    python tests/artifacts/make_hi_golden.py --actions-only   # re-record the committed one's actions
+
+``--actions-only`` is for a deliberate change of what ``predict`` returns; the checkpoint stays.
 """
 
 import json
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -16,13 +20,20 @@ from tests.algos.hi.test_hi import TINY_HI
 HERE = Path(__file__).parent
 
 
-def main() -> None:
-    torch.set_num_threads(1)
+def train() -> HI:
     data = dict_dataset()
     teacher = DQL("MlpPolicy", data, seed=3, **TINY).learn(20, log_interval=0)
     model = HI("MlpPolicy", data, teacher=teacher, teacher_name="dql-golden", seed=7, label_cache=None, **TINY_HI)
-    model.learn(40, log_interval=0)
-    model.save(HERE / "hi_golden.zip")
+    return model.learn(40, log_interval=0)
+
+
+def main(actions_only: bool = False) -> None:
+    torch.set_num_threads(1)
+    if actions_only:
+        model = HI.load(HERE / "hi_golden.zip")
+    else:
+        model = train()
+        model.save(HERE / "hi_golden.zip")
     rng = np.random.default_rng(3)
     observations = {"observation": rng.normal(size=(4, 3)).tolist(), "desired_goal": rng.normal(size=(4, 2)).tolist()}
     actions, _ = model.predict({k: np.asarray(v) for k, v in observations.items()}, deterministic=True)
@@ -32,4 +43,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    main(actions_only="--actions-only" in sys.argv[1:])

@@ -24,11 +24,11 @@ def test_distributed_evaluation_equals_the_single_process(local_ray: Any, tmp_pa
     model = DQL("MlpPolicy", "maze2d-umaze", seed=0, **TINY, n_candidates=8).learn(30, log_interval=0)
     path = tmp_path / "dql-maze2d-umaze.zip"
     model.save(path)
-    single = evaluate(DQL.load(path), "maze2d-umaze", episodes=4, n_envs=1, seed=5)
-    split = distributed_evaluate(str(path), "maze2d-umaze", episodes=4, seed=5, n_shards=2)
+    single = evaluate(DQL.load(path), "maze2d-umaze", episodes=5, n_envs=3, seed=5)
+    split = distributed_evaluate(str(path), "maze2d-umaze", episodes=5, seed=5, n_envs=2, n_shards=2)
     assert split.returns == single.returns and split.decisions == single.decisions
     assert split.action_digests == single.action_digests  # the very same actions, episode by episode
-    assert single.action_digests is not None and len(set(single.action_digests)) == 4  # the order is checked too
+    assert single.action_digests is not None and len(set(single.action_digests)) == 5  # the order is checked too
 
 
 def test_sharded_labeling_fills_the_same_cache_with_the_same_labels(local_ray: Any, tmp_path: Path) -> None:
@@ -67,4 +67,5 @@ def test_eval_command_with_ray_writes_the_same_episodes(local_ray: Any, tmp_path
     assert eval_cli.main([name, "--episodes", "3", "--ray", "--json", str(tmp_path / "ray.json")]) == 0
     one, split = (json.loads((tmp_path / f).read_text())[0] for f in ("one.json", "ray.json"))
     assert split["returns"] == one["returns"] and split["action_digests"] == one["action_digests"]
-    assert split["sampler"] == one["sampler"] == {"n_candidates": 4, "selection": "softmax", "temperature": 1.0}
+    rule = {"n_candidates": 4, "selection": "softmax", "temperature": 1.0, "inference_actor": "ema"}
+    assert split["sampler"] == one["sampler"] == rule

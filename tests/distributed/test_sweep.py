@@ -40,6 +40,8 @@ def test_sweep_of_two_tasks_and_two_seeds_matches_its_runs(local_ray: Any, tmp_p
         assert row["score_mean"] == pytest.approx(np.mean(seed_means))
         assert row["score_se_seeds"] == pytest.approx(np.std(seed_means) / np.sqrt(2))
         assert row["episodes"] == 4 and row["mean_return"] == pytest.approx(np.mean([r["returns"] for r in per_run]))
+        paper_means = [np.mean(r["paper_scores"]) for r in per_run]  # maze2d: the paper's metric beside ours
+        assert row["paper_score_mean"] == pytest.approx(np.mean(paper_means)) and len(row["paper_seed_scores"]) == 2
 
     # a job's numbers are its run's: the saved model, evaluated here, plays the same episodes
     result = json.loads((tmp_path / "dql-maze2d-umaze-seed1" / "result.json").read_text())

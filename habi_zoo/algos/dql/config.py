@@ -9,6 +9,7 @@ from habi_zoo.common.config import AlgoConfig
 
 REWARD_MODES = ("none", "cql_antmaze", "minus_one", "standardize")
 SELECTIONS = ("softmax", "argmax")
+INFERENCE_ACTORS = ("ema", "online")
 
 
 @dataclass
@@ -47,10 +48,11 @@ class DQLConfig(AlgoConfig):
     n_candidates: int = 50
     """Actions sampled per decision; the critic picks one."""
     selection: str = "softmax"
-    """softmax: sample by softmax(Q / temperature); argmax: the best. deterministic=True always takes argmax."""
+    """softmax: draw one by softmax(Q / temperature), from the call's noise (the published rule); argmax: the best."""
     temperature: float = 1.0
     inference_actor: str = "ema"
-    """ema | online: which actor samples at inference (and for the critic's targets, always the EMA)."""
+    """ema | online: which actor samples at inference (the published code: online); the critic's targets
+    always use the EMA actor."""
 
     def validate(self) -> None:
         super().validate()
@@ -58,8 +60,8 @@ class DQLConfig(AlgoConfig):
             raise ValueError(f"reward_mode must be one of {REWARD_MODES}, got {self.reward_mode!r}")
         if self.selection not in SELECTIONS:
             raise ValueError(f"selection must be one of {SELECTIONS}, got {self.selection!r}")
-        if self.inference_actor not in ("ema", "online"):
-            raise ValueError(f"inference_actor must be 'ema' or 'online', got {self.inference_actor!r}")
+        if self.inference_actor not in INFERENCE_ACTORS:
+            raise ValueError(f"inference_actor must be one of {INFERENCE_ACTORS}, got {self.inference_actor!r}")
         for name in ("n_diffusion_steps", "batch_size", "n_candidates", "n_backup_samples", "ema_every"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")

@@ -15,11 +15,12 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from habi_zoo.algos.dql.config import DQLConfig
+from habi_zoo.algos.dql.config import INFERENCE_ACTORS, SELECTIONS, DQLConfig
 from habi_zoo.algos.dql.inference import DecisionKernel
 from habi_zoo.algos.dql.policies import DQLPolicy
 from habi_zoo.common.base_class import OfflineAlgorithm
 from habi_zoo.common.ema import ema_update, frozen_weights, hard_update, polyak_update
+from habi_zoo.common.noise import NoiseSource, SharedStream
 from habi_zoo.common.optim import adam
 from habi_zoo.diffusion.sampler import ddpm_sample, epsilon_loss
 from habi_zoo.diffusion.schedules import DiscreteSchedule
@@ -48,6 +49,7 @@ class DQL(OfflineAlgorithm):
         self.n_candidates = cfg.n_candidates
         self.selection = cfg.selection
         self.temperature = cfg.temperature
+        self.inference_actor = cfg.inference_actor
         self._train_tensors: dict[str, torch.Tensor] | None = None
         self._kernel = DecisionKernel(self.policy, self.schedule, self.act_dim)
 
@@ -145,27 +147,30 @@ class DQL(OfflineAlgorithm):
     # ---- inference --------------------------------------------------------------------------
 
     def _inference_actor(self) -> nn.Module:
-        return self.policy.actor_ema if self.config.inference_actor == "ema" else self.policy.actor
+        return self.policy.actor_ema if self.inference_actor == "ema" else self.policy.actor
 
-    def _candidates(self, obs: torch.Tensor, n: int) -> tuple[torch.Tensor, torch.Tensor]:
+    def _candidates(self, obs: torch.Tensor, n: int, noise: NoiseSource) -> tuple[torch.Tensor, torch.Tensor]:
         """Normalized obs (B, obs_dim) -> actions in [-1, 1] (B, n, act_dim) and values (B, n)."""
-        return self._kernel(self._inference_actor(), obs, n, self._generator)  # type: ignore[arg-type]
+        return self._kernel(self._inference_actor(), obs, n, noise)  # type: ignore[arg-type]
 
-    def _predict_normalized(self, obs: torch.Tensor, deterministic: bool) -> torch.Tensor:
-        actions, values = self._candidates(obs, self.n_candidates)
-        if deterministic or self.selection == "argmax" or self.n_candidates == 1:
+    def _predict_normalized(self, obs: torch.Tensor, noise: NoiseSource) -> torch.Tensor:
+        """The decision rule of the sampler settings: ``n_candidates`` actions from the
+        ``inference_actor``, one kept by ``selection`` (softmax over the target critic's min-Q at
+        ``temperature``, drawn from ``noise``; or the argmax)."""
+        actions, values = self._candidates(obs, self.n_candidates, noise)
+        if self.selection == "argmax" or self.n_candidates == 1:
             choice = values.argmax(dim=1)
         else:
-            probs = torch.softmax(values / self.temperature, dim=1)
-            choice = torch.multinomial(probs, 1, generator=self._generator).squeeze(1)
+            choice = noise.categorical(torch.softmax(values / self.temperature, dim=1))
         return actions[torch.arange(actions.shape[0], device=actions.device), choice]
 
     def propose(self, obs_batch: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
         """The teacher interface: flat observations (B, obs_dim) in observation units ->
-        candidate actions (B, n, act_dim) in action units and their values min(Q1', Q2') (B, n)."""
+        candidate actions (B, n, act_dim) in action units and their values min(Q1', Q2') (B, n),
+        sampled from the ``inference_actor`` with the model's generator."""
         with torch.inference_mode():
             normalized = self._teacher_batch(obs_batch)
-            actions, values = self._candidates(normalized, n)
+            actions, values = self._candidates(normalized, n, SharedStream(self._generator, normalized.shape[0]))
         return self.unscale_action(actions.cpu().numpy()), values.cpu().numpy()
 
     def _sampler_settings(self) -> dict[str, Any]:
@@ -173,7 +178,11 @@ class DQL(OfflineAlgorithm):
             "n_candidates": self.n_candidates,
             "selection": self.selection,
             "temperature": self.temperature,
+            "inference_actor": self.inference_actor,
         }
+
+    def _sampler_choices(self) -> dict[str, tuple[str, ...]]:
+        return {"selection": SELECTIONS, "inference_actor": INFERENCE_ACTORS}
 
 
 def _shape_rewards(rewards: np.ndarray, mode: str) -> np.ndarray:

@@ -14,8 +14,10 @@ import torch.nn.functional as F
 from torch import nn
 
 from habi_zoo.algos.dql.policies import DQLPolicy, NoiseNet
+from habi_zoo.common.noise import NoiseSource
 from habi_zoo.diffusion.schedules import DiscreteSchedule
 from habi_zoo.nn.activations import mish
+from habi_zoo.nn.batch_invariance import pad_rows, padded_batch, rowwise_linear
 from habi_zoo.nn.critics import TwinQ
 
 
@@ -26,7 +28,7 @@ def _linears(mlp: nn.Sequential) -> list[nn.Linear]:
 def _mlp_tail(h: torch.Tensor, layers: list[nn.Linear]) -> torch.Tensor:
     """Mish after the already-computed first layer, then the remaining Linear layers."""
     for layer in layers:
-        h = F.linear(mish(h), layer.weight, layer.bias)
+        h = rowwise_linear(mish(h), layer.weight, layer.bias)
     return h
 
 
@@ -50,7 +52,7 @@ class DecisionKernel:
         w_x, w_e, w_s = first.weight[:, :a], first.weight[:, a : a + e], first.weight[:, a + e :]
         steps = torch.arange(self.n_steps, device=obs.device)
         time_part = F.linear(actor.time_embedding(steps), w_e)  # (T, h)
-        state_part = F.linear(obs, w_s, first.bias).repeat_interleave(n, dim=0)  # (B n, h)
+        state_part = rowwise_linear(obs, w_s, first.bias).repeat_interleave(n, dim=0)  # (B n, h)
         x = noise[self.n_steps - 1]
         for i in reversed(range(self.n_steps)):
             h = torch.addmm(state_part + time_part[i], x, w_x.t())
@@ -67,20 +69,26 @@ class DecisionKernel:
         heads = []
         for head in (critic.q1, critic.q2):
             first, *rest = _linears(head)
-            state_part = F.linear(obs, first.weight[:, :obs_dim], first.bias).repeat_interleave(n, dim=0)
+            state_part = rowwise_linear(obs, first.weight[:, :obs_dim], first.bias).repeat_interleave(n, dim=0)
             h = torch.addmm(state_part, actions, first.weight[:, obs_dim:].t())
             heads.append(_mlp_tail(h, rest).squeeze(-1))
         return torch.minimum(heads[0], heads[1])
 
     def __call__(
-        self, actor: NoiseNet, obs: torch.Tensor, n: int, generator: torch.Generator | None = None
+        self, actor: NoiseNet, obs: torch.Tensor, n: int, noise: NoiseSource
     ) -> tuple[torch.Tensor, torch.Tensor]:
         """obs (B, obs_dim) normalized -> actions in [-1, 1] (B, n, act_dim), values (B, n).
 
-        Noise is drawn in one call with the layout of :func:`~habi_zoo.diffusion.sampler.ddpm_sample`'s
-        ``noise`` argument, so both give the same actions for the same generator state.
+        Row b's chain noise is ``noise``'s draw (T, n, act_dim) for that row, laid out as
+        :func:`~habi_zoo.diffusion.sampler.ddpm_sample`'s ``noise`` argument (T, B n, act_dim).
+        Tiny batches are padded (habi_zoo.nn.batch_invariance), so a row's result does not
+        depend on the batch.
         """
-        noise = torch.randn((self.n_steps, obs.shape[0] * n, self.act_dim), device=obs.device, generator=generator)
-        actions = self._actions(actor, obs, n, noise)
+        batch, steps = obs.shape[0], self.n_steps
+        rows = padded_batch(batch, n)
+        obs = pad_rows(obs, rows)
+        chain_noise = pad_rows(noise.randn(steps, n, self.act_dim, device=obs.device), rows)  # (B, T, n, act)
+        chain_noise = chain_noise.transpose(0, 1).reshape(steps, rows * n, self.act_dim)
+        actions = self._actions(actor, obs, n, chain_noise)
         values = self._values(self.policy.critic_target, obs, actions, n)
-        return actions.view(obs.shape[0], n, self.act_dim), values.view(obs.shape[0], n)
+        return actions.view(rows, n, self.act_dim)[:batch], values.view(rows, n)[:batch]

@@ -22,11 +22,13 @@ from habi_zoo.algos.dv.config import DVConfig
 from habi_zoo.algos.dv.returns import returns_to_go, shaped_rewards
 from habi_zoo.common.base_class import OfflineAlgorithm
 from habi_zoo.common.ema import ema_update, frozen_copy, hard_update, polyak_update
+from habi_zoo.common.noise import NoiseSource, SharedStream
 from habi_zoo.common.optim import adam, adamw
 from habi_zoo.common.precision import native_bf16
 from habi_zoo.diffusion.sampler import ddpm_sample, epsilon_loss
 from habi_zoo.diffusion.schedules import ContinuousVP, DiscreteSchedule
 from habi_zoo.diffusion.solvers import continuous_epsilon_loss, ddim_sample
+from habi_zoo.nn.batch_invariance import pad_rows
 from habi_zoo.nn.critics import HorizonCritic, StateValue
 from habi_zoo.nn.dit import DiT1d
 
@@ -207,20 +209,22 @@ class DV(OfflineAlgorithm):
     def warm_up(self, max_batch: int = 1) -> None:
         self._inference_planner()
 
-    def _sample_plans(self, obs: torch.Tensor, n: int) -> torch.Tensor:
-        """Normalized obs (B, obs_dim) -> normalized plans (B, n, H, obs_dim), token 0 = obs."""
+    def _sample_plans(self, obs: torch.Tensor, n: int, noise: NoiseSource) -> torch.Tensor:
+        """Normalized obs (B, obs_dim) -> normalized plans (B, n, H, obs_dim), token 0 = obs; row b's
+        initial noise (n, H, obs_dim) is drawn from ``noise``."""
         cfg = self.config
         fixed = obs.repeat_interleave(n, dim=0)[:, None, :]
+        shape = (fixed.shape[0], cfg.horizon, self.obs_dim)
         plans = ddim_sample(
             self._inference_planner(),
             self.schedule,
-            (fixed.shape[0], cfg.horizon, self.obs_dim),
+            shape,
             self.sampling_steps,
             fixed=fixed,
             mask=self._first_token,
-            generator=self._generator,
             temperature=cfg.temperature,
             device=self.device,
+            noise=noise.randn(n, cfg.horizon, self.obs_dim, device=self.device).view(shape),
         )
         return plans.view(obs.shape[0], n, cfg.horizon, self.obs_dim)
 
@@ -235,27 +239,29 @@ class DV(OfflineAlgorithm):
         )
         return values.view(b, n)
 
-    def _actions_towards(self, states: torch.Tensor, targets: torch.Tensor) -> torch.Tensor:
-        """Inverse dynamics: (M, obs_dim) states and next plan tokens -> actions in [-1, 1] (M, act_dim)."""
+    def _actions_towards(self, states: torch.Tensor, targets: torch.Tensor, noise: NoiseSource) -> torch.Tensor:
+        """Inverse dynamics: (M, obs_dim) states and next plan tokens -> actions in [-1, 1] (M, act_dim);
+        row m's chain noise (steps, act_dim) is drawn from ``noise`` (M rows)."""
         cfg = self.config
-        noise = torch.randn(
-            (cfg.invdyn_steps, states.shape[0], self.act_dim), device=self.device, generator=self._generator
-        )
-        noise[-1] *= cfg.invdyn_temperature  # the temperature scales only the initial sample
-        return ddpm_sample(
+        # padded to MIN_ROWS rows, so that a row's action does not depend on the batch
+        chain_noise = pad_rows(noise.randn(cfg.invdyn_steps, self.act_dim, device=self.device))
+        chain_noise = chain_noise.transpose(0, 1).contiguous()
+        chain_noise[-1] *= cfg.invdyn_temperature  # the temperature scales only the initial sample
+        actions = ddpm_sample(
             self.policy.invdyn_ema,
             self.invdyn_schedule,
-            self._invdyn_condition(states, targets),
+            pad_rows(self._invdyn_condition(states, targets)),
             self.act_dim,
             clip=1.0,
-            noise=noise,
+            noise=chain_noise,
         )
+        return actions[: states.shape[0]]
 
-    def _predict_normalized(self, obs: torch.Tensor, deterministic: bool) -> torch.Tensor:
-        plans = self._sample_plans(obs, self.n_candidates)
+    def _predict_normalized(self, obs: torch.Tensor, noise: NoiseSource) -> torch.Tensor:
+        plans = self._sample_plans(obs, self.n_candidates, noise)
         best = self._plan_values(plans).argmax(dim=1)
         targets = plans[torch.arange(obs.shape[0], device=obs.device), best, 1]
-        return self._actions_towards(obs, targets)
+        return self._actions_towards(obs, targets, noise)
 
     def plan(self, observation: Any, n_candidates: int | None = None) -> np.ndarray:
         """Sampled plans in observation units: (N, H, obs_dim) for one observation, (B, N, H, obs_dim) for a batch.
@@ -265,7 +271,8 @@ class DV(OfflineAlgorithm):
         batch, single = self.adapter.to_batch(observation)
         n = n_candidates or self.n_candidates
         with torch.inference_mode():
-            plans = self._sample_plans(torch.from_numpy(self.obs_normalizer.normalize(batch)).to(self.device), n)
+            normalized = torch.from_numpy(self.obs_normalizer.normalize(batch)).to(self.device)
+            plans = self._sample_plans(normalized, n, SharedStream(self._generator, normalized.shape[0]))
         out = self.obs_normalizer.unnormalize(plans.cpu().numpy())
         return out[0] if single else out
 
@@ -274,10 +281,11 @@ class DV(OfflineAlgorithm):
         of n sampled plans, in action units, and the plans' values (B, n)."""
         with torch.inference_mode():
             normalized = self._teacher_batch(obs_batch)
-            plans = self._sample_plans(normalized, n)
+            plans = self._sample_plans(normalized, n, SharedStream(self._generator, normalized.shape[0]))
             values = self._plan_values(plans)
+            states = normalized.repeat_interleave(n, dim=0)
             actions = self._actions_towards(
-                normalized.repeat_interleave(n, dim=0), plans[:, :, 1].reshape(-1, self.obs_dim)
+                states, plans[:, :, 1].reshape(-1, self.obs_dim), SharedStream(self._generator, states.shape[0])
             )
         batch = normalized.shape[0]
         return self.unscale_action(actions.view(batch, n, self.act_dim).cpu().numpy()), values.cpu().numpy()

@@ -34,6 +34,7 @@ from habi_zoo.algos.hi.labeling import (
 from habi_zoo.algos.hi.onnx_kernel import STATIC_MAX_BATCH, OnnxHabit
 from habi_zoo.algos.hi.policies import HIPolicy
 from habi_zoo.common.base_class import OfflineAlgorithm
+from habi_zoo.common.noise import NoiseSource, NoiseStreams
 from habi_zoo.common.optim import adam
 
 # Float32 decisions run in ONNX Runtime at every batch size (faster than the float32 PyTorch kernel
@@ -41,12 +42,10 @@ from habi_zoo.common.optim import adam
 # sends batches from this size on to the bfloat16 PyTorch kernel instead, where it overtakes ONNX
 # Runtime (maze2d habit: 1.22 against 1.19 ms at 40, 1.32 against 1.37 ms at 48).
 BFLOAT16_MIN_BATCH = 48
-# Up to this many observations stochastic noise is sliced from a pre-drawn block (one torch.randn
-# call costs 12-20 us inside a decision loop, a slice well under 1 us); larger batches draw theirs
-# with one torch.randn.
+# Up to this many observations the model's own noise is sliced from a pre-drawn block (one
+# torch.randn call costs 12-20 us inside a decision loop, a slice well under 1 us); larger batches
+# draw theirs with one torch.randn.
 SMALL_BATCH = 8
-# Deterministic noise is cached per shape; this many shapes at most.
-FIXED_NOISE_SHAPES = 16
 NOISE_BLOCK = 256
 BATCH_PRECISIONS = {"float32": torch.float32, "bfloat16": torch.bfloat16}
 
@@ -105,6 +104,8 @@ class HI(OfflineAlgorithm):
         if teacher_name is None and isinstance(teacher, str | os.PathLike):
             teacher_name = Path(teacher).stem  # a registry name, or a checkpoint file named after one
         self.teacher_name = teacher_name
+        self.teacher_rule: dict[str, Any] | None = None
+        """How the teacher chose the labels' best actions (set by :meth:`label`, saved in the checkpoint)."""
         if (
             self.teacher is not None
             and hasattr(self.teacher, "obs_dim")
@@ -130,10 +131,8 @@ class HI(OfflineAlgorithm):
         self._batch_precision = "float32"
         self._onnx: OnnxHabit | None = None
         self._onnx_key: tuple[int, bool] = (-1, True)
-        self._noise_rng = torch.Generator().manual_seed(self._base_seed)
         self._noise_block = np.empty((0, 0, 0), np.float32)
         self._noise_used = 0
-        self._fixed_noise: dict[tuple[int, int, int], np.ndarray] = {}
         self._train: dict[str, torch.Tensor] | None = None
 
     # ---- stage 1 ----------------------------------------------------------------------------
@@ -176,6 +175,12 @@ class HI(OfflineAlgorithm):
                 raise ValueError("labeling on Ray needs the teacher as a checkpoint path or registry name")
             distributed_label(job, self.teacher_source, workers, address)
         folder = job.folder
+        settings = getattr(self.teacher, "_sampler_settings", None)
+        self.teacher_rule = {
+            "teacher_sampler": settings() if callable(settings) else None,
+            "candidates": job.n_candidates,
+            "best": "argmax of the teacher's values",
+        }
         self.labels = label_states(
             self.teacher,  # type: ignore[arg-type]
             job.states,
@@ -275,46 +280,24 @@ class HI(OfflineAlgorithm):
 
     # ---- inference --------------------------------------------------------------------------
 
-    def _noise(self, batch: int, deterministic: bool = False) -> np.ndarray:
-        """Latent noise (B, N, latent) float32.
-
-        Random draws come from the model's noise generator: up to SMALL_BATCH observations slice
-        a block drawn NOISE_BLOCK decisions at a time, larger batches draw their own (torch.randn
-        draws 100 x 5 x 256 values in 0.34 ms here, NumPy in 1.2 ms). ``deterministic`` returns
-        a seeded draw (:meth:`_fixed_draw`), cached per shape, so that the same observations always
-        get the same actions.
-        """
+    def _latents(self, batch: int, deterministic: bool, noise: NoiseStreams | None) -> np.ndarray:
+        """The prior's noise of a ``predict`` call, (B, N, latent) float32, from the source that
+        :meth:`OfflineAlgorithm.predict` documents. The model's own generator serves up to
+        SMALL_BATCH observations from a block drawn NOISE_BLOCK decisions at a time."""
         shape = (self.n_candidates, self.config.latent_dim)
-        if deterministic:
-            key = (batch, *shape)
-            if key not in self._fixed_noise:
-                if len(self._fixed_noise) >= FIXED_NOISE_SHAPES:
-                    del self._fixed_noise[next(iter(self._fixed_noise))]  # the oldest
-                self._fixed_noise[key] = self._fixed_draw(key)
-            return self._fixed_noise[key]
-        if batch > SMALL_BATCH:
-            return torch.randn((batch, *shape), generator=self._noise_rng).numpy()
+        if noise is not None or deterministic or batch > SMALL_BATCH:
+            return self._noise_source(batch, deterministic, noise).randn(*shape).numpy()
         if self._noise_block.shape[1:] != shape or self._noise_used + batch > self._noise_block.shape[0]:
             rest = self._noise_block[self._noise_used :] if self._noise_block.shape[1:] == shape else None
-            fresh = torch.randn((NOISE_BLOCK, *shape), generator=self._noise_rng).numpy()
+            fresh = torch.randn((NOISE_BLOCK, *shape), generator=self._generator).numpy()
             self._noise_block, self._noise_used = (fresh if rest is None else np.concatenate([rest, fresh])), 0
-        noise = self._noise_block[self._noise_used : self._noise_used + batch]
+        block = self._noise_block[self._noise_used : self._noise_used + batch]
         self._noise_used += batch
-        return noise
-
-    def _fixed_draw(self, shape: tuple[int, int, int]) -> np.ndarray:
-        """The deterministic noise of one shape: a NumPy stream up to SMALL_BATCH observations, the
-        first torch.randn draw of a generator seeded alike above (the sources of the releases
-        that the bundled evaluations were recorded with, so their frozen latents stay the same)."""
-        if shape[0] <= SMALL_BATCH:
-            return np.random.default_rng(self._base_seed).standard_normal(shape, dtype=np.float32)
-        return torch.randn(shape, generator=torch.Generator().manual_seed(self._base_seed)).numpy()
+        return block
 
     def set_random_seed(self, seed: int | None = None) -> None:
         super().set_random_seed(seed)
-        if seed is not None and hasattr(self, "_fixed_noise"):
-            self._noise_rng.manual_seed(seed)
-            self._fixed_noise.clear()
+        if seed is not None and hasattr(self, "_noise_block"):
             self._noise_block = np.empty((0, 0, 0), np.float32)
 
     @property
@@ -349,23 +332,30 @@ class HI(OfflineAlgorithm):
             self._onnx_key = key
         return self._onnx
 
-    def _predict_normalized(self, obs: torch.Tensor, deterministic: bool) -> torch.Tensor:
-        noise = torch.from_numpy(self._noise(obs.shape[0], deterministic))
-        return self.kernel().decide_torch(obs.cpu(), noise, self.config.use_critic)
+    def _predict_normalized(self, obs: torch.Tensor, noise: NoiseSource) -> torch.Tensor:
+        latents = noise.randn(self.n_candidates, self.config.latent_dim)
+        return self.kernel().decide_torch(obs.cpu(), latents, self.config.use_critic)
 
     def predict(
-        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
+        self,
+        observation: Any,
+        state: Any = None,
+        episode_start: Any = None,
+        deterministic: bool = False,
+        *,
+        noise: NoiseStreams | None = None,
     ) -> tuple[np.ndarray, Any]:
         """As :meth:`OfflineAlgorithm.predict`: float32 decisions in ONNX Runtime, large batches in
         bfloat16 PyTorch with ``batch_precision="bfloat16"``."""
         batch, single = self.adapter.to_batch(observation)
+        latents = self._latents(batch.shape[0], deterministic, noise)
         if self._batch_precision == "float32" or batch.shape[0] < BFLOAT16_MIN_BATCH:
             # normalization, unscaling and clipping happen inside the graph
-            actions = self.onnx_habit()(batch, self._noise(batch.shape[0], deterministic))
+            actions = self.onnx_habit()(batch, latents)
         else:
-            normalized = (batch - self.obs_normalizer.mean) / self.obs_normalizer.std
+            normalized = torch.from_numpy((batch - self.obs_normalizer.mean) / self.obs_normalizer.std)
             with torch.inference_mode():
-                scaled = self._predict_normalized(torch.from_numpy(normalized), deterministic)
+                scaled = self.kernel().decide_torch(normalized, torch.from_numpy(latents), self.config.use_critic)
             actions = self.unscale_action(scaled.numpy())
             np.clip(actions, self._act_low, self._act_high, out=actions)
         if len(self.action_space.shape) > 1:
@@ -398,3 +388,9 @@ class HI(OfflineAlgorithm):
 
     def _sampler_settings(self) -> dict[str, Any]:
         return {"n_candidates": self.n_candidates, "batch_precision": self.batch_precision}
+
+    def _extra_checkpoint_fields(self) -> dict[str, Any]:
+        return {"teacher_rule": self.teacher_rule}
+
+    def _restore_extra_fields(self, config: dict[str, Any]) -> None:
+        self.teacher_rule = config.get("teacher_rule")

@@ -108,7 +108,7 @@ def test_numpy_kernel_equals_the_torch_model() -> None:
         as_dict = {"observation": many[:size, :3], "desired_goal": many[:size, 3:]}
         actions, _ = habit.predict(as_dict, deterministic=True)
         normalized = torch.from_numpy(habit.obs_normalizer.normalize(many[:size]).astype(np.float32))
-        noise_used = torch.from_numpy(habit._noise(size, deterministic=True))
+        noise_used = torch.from_numpy(habit._latents(size, deterministic=True, noise=None))
         with torch.inference_mode():
             scaled = reference_decide(habit.policy, normalized, noise_used, True).numpy()
         np.testing.assert_allclose(actions, habit.unscale_action(scaled), atol=1e-5)
@@ -205,6 +205,10 @@ def test_habit_from_dv_and_dql_teachers_on_maze2d(umaze_small: str, tmp_path: Pa
         habit.save(tmp_path / "hi")
         loaded = HI.load(tmp_path / "hi.zip")
         assert loaded.teacher_name == ("dv-maze2d-umaze" if isinstance(teacher, Path) else None)
+        assert loaded.teacher_rule is not None and loaded.teacher_rule == habit.teacher_rule
+        assert loaded.teacher_rule["candidates"] == TINY_HI["label_candidates"]
+        if not isinstance(teacher, Path):  # a DQL teacher: the actor and selection its candidates came from
+            assert loaded.teacher_rule["teacher_sampler"]["inference_actor"] == dql.inference_actor
         obs = {"observation": habit.dataset.observations[:20, :4], "desired_goal": habit.dataset.observations[:20, 4:]}
         np.testing.assert_array_equal(
             loaded.predict(obs, deterministic=True)[0], habit.predict(obs, deterministic=True)[0]

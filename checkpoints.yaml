@@ -7,7 +7,7 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/pointmaze/umaze-v2
     file: dql-maze2d-umaze.zip
-    sha256: 3295f48d586a79359a26ce96ff89b2ad7c7c4129fd75aff6354683cdce35e1c9
+    sha256: 1654b17f7f174db6ace6e82088f680e64e6d34dd38aa4a808515ac70bb10dcf3
     bundled_path: zoo/dql-maze2d-umaze.zip
     budget:
       gradient_steps: 20000
@@ -37,7 +37,7 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/pointmaze/medium-v2
     file: dql-maze2d-medium.zip
-    sha256: f51a70a9da5b3073ec8141a299f54c240e4c4bf69f02409e7aa592a7ec104143
+    sha256: 2bf4740324f01f223508ba69563bcafbaf20da6e35309b2cb0ea8704220aafab
     bundled_path: zoo/dql-maze2d-medium.zip
     budget:
       gradient_steps: 20000
@@ -74,7 +74,7 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/pointmaze/large-v2
     file: dql-maze2d-large.zip
-    sha256: 62ccab208f87ce7ed7080652f9efffe902d5586ba0d936fdc1e533b9b7fe64c0
+    sha256: f03b0884713d2bb13be3718a8cd755301f79b467b804d6aec5902dbc78236089
     bundled_path: zoo/dql-maze2d-large.zip
     budget:
       gradient_steps: 20000
@@ -111,7 +111,7 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/hopper/medium-v0
     file: dql-hopper-medium.zip
-    sha256: 31bd5d93763b8c0feeda821dd38c8aea46407669bd644246384989252729a949
+    sha256: 5e6efd703ba5b35c384ba72d6e49bb124ce23357a18767162b6738b3e16fbea0
     bundled_path: zoo/dql-hopper-medium.zip
     budget:
       gradient_steps: 15000
@@ -149,7 +149,7 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/hopper/medium-replay-v0
     file: dql-hopper-medium-replay.zip
-    sha256: 3715e2d61a0be08e56a2269a8577eea9d6c4409eeb84a1c169a17a0b62f0d5b9
+    sha256: 26556466b0ce46d9ad801b5ae5bb6c57b856cdb32ea57bed920093b21ba43b5b
     bundled_path: zoo/dql-hopper-medium-replay.zip
     budget:
       gradient_steps: 15000
@@ -187,7 +187,7 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/hopper/medium-expert-v0
     file: dql-hopper-medium-expert.zip
-    sha256: a0dcb05689f91a69b19cffa3f20945818011136df738593e54741b1ba57286d7
+    sha256: 74bce69623e5e768e7555e3e4f4c4a2e0ad269b4bd5f4a180fc9462228d82235
     bundled_path: zoo/dql-hopper-medium-expert.zip
     budget:
       gradient_steps: 15000
@@ -225,7 +225,7 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/halfcheetah/medium-v0
     file: dql-halfcheetah-medium.zip
-    sha256: 31709730def51be5c3345ca70b9582e723ef04d36763f5b0a304814cbe460606
+    sha256: e284022cac00f204721bf36cd773926d9413c51e3e510fe5114f620f48ca6209
     bundled_path: zoo/dql-halfcheetah-medium.zip
     budget:
       gradient_steps: 15000
@@ -242,19 +242,25 @@ checkpoints:
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
       train_wall_time_note: its first 7,500 steps ran niced beside two other jobs; the resumed 7,500 took 511 s (14.7 steps/s)
     results:
-      normalized_score: 49.139
-      normalized_score_se: 0.078
-      mean_return: 5820.576
-      return_se: 9.622
+      normalized_score: 49.005
+      normalized_score_se: 0.085
+      paper_score: 49.005
+      paper_score_se: 0.085
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 5803.869
+      return_se: 10.544
       success_rate: null
       episodes: 100
-      decisions_per_second: 711.5
+      decisions_per_second: 361.5
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 50
-        selection: softmax
+        selection: argmax
         temperature: 1.0
+        inference_actor: ema
       dataset_id: habi-zoo/halfcheetah/medium-v0
       note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
         on habi-zoo's regenerated halfcheetah-medium data (D4RL's procedure, not D4RL's files)
@@ -264,7 +270,7 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/halfcheetah/medium-replay-v0
     file: dql-halfcheetah-medium-replay.zip
-    sha256: 38287cf9b9a6c9faf76f4fb60612c265e0f0e32770c265581b2012271c5d180d
+    sha256: 3ac7229c6804d63fc229c7cba57e6002ebe3295d1b598ec5c5dc3d4e219d1812
     bundled_path: zoo/dql-halfcheetah-medium-replay.zip
     budget:
       gradient_steps: 15000
@@ -280,19 +286,25 @@ checkpoints:
       train_wall_time_s: 1399
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 44.986
-      normalized_score_se: 0.314
-      mean_return: 5304.949
-      return_se: 38.955
+      normalized_score: 44.787
+      normalized_score_se: 0.375
+      paper_score: 44.787
+      paper_score_se: 0.375
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 5280.208
+      return_se: 46.578
       success_rate: null
       episodes: 100
-      decisions_per_second: 533.9
+      decisions_per_second: 409.7
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 50
-        selection: softmax
+        selection: argmax
         temperature: 1.0
+        inference_actor: ema
       dataset_id: habi-zoo/halfcheetah/medium-replay-v0
       note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
         on habi-zoo's regenerated halfcheetah-medium-replay data (D4RL's procedure, not D4RL's files)
@@ -302,7 +314,7 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/halfcheetah/medium-expert-v0
     file: dql-halfcheetah-medium-expert.zip
-    sha256: 8515e0a27273b72c0a0bdff3d1d90e5f586403b93b93605cf9a2d5b495aa83ef
+    sha256: 55cef2bfdf59e15bbc2fdb0723e5515cb6a32cc5ba406a3865f41720c8d5e881
     bundled_path: zoo/dql-halfcheetah-medium-expert.zip
     budget:
       gradient_steps: 15000
@@ -318,19 +330,25 @@ checkpoints:
       train_wall_time_s: 1480
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 2.979
-      normalized_score_se: 0.229
-      mean_return: 89.646
-      return_se: 28.416
+      normalized_score: 3.148
+      normalized_score_se: 0.207
+      paper_score: 3.148
+      paper_score_se: 0.207
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 110.673
+      return_se: 25.693
       success_rate: null
       episodes: 100
-      decisions_per_second: 527.6
+      decisions_per_second: 372.2
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 50
         selection: softmax
         temperature: 1.0
+        inference_actor: online
       dataset_id: habi-zoo/halfcheetah/medium-expert-v0
       note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
         on habi-zoo's regenerated halfcheetah-medium-expert data (D4RL's procedure, not D4RL's files)
@@ -340,7 +358,7 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/walker2d/medium-v0
     file: dql-walker2d-medium.zip
-    sha256: 5d039d7c66e16ace4f10999a5abc6900d6820bf5a84e77fbc4e4226848bdccc1
+    sha256: c245d4a7847688d1aac2bbbdecccb7685e0bbe83012c61bed472a8b2652a86d5
     bundled_path: zoo/dql-walker2d-medium.zip
     budget:
       gradient_steps: 15000
@@ -378,7 +396,7 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/walker2d/medium-replay-v0
     file: dql-walker2d-medium-replay.zip
-    sha256: ff0bb385f55fb6fbc49893b91128378d5d253f33a2adb12291a1325e6ac1143f
+    sha256: d1ff9386b7f2958af3aeecd5d781d12d9ef0623435e08bbe66a88d06a0c31867
     bundled_path: zoo/dql-walker2d-medium-replay.zip
     budget:
       gradient_steps: 15000
@@ -416,7 +434,7 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/walker2d/medium-expert-v0
     file: dql-walker2d-medium-expert.zip
-    sha256: 4847b807c6b651a0f8199e876a8d37a147ff812d81956ddd722adacda850fd3a
+    sha256: ea83ecfe197c2de0eb3f69b5dfa971b317deaf716469bbf382648d2c1204977e
     bundled_path: zoo/dql-walker2d-medium-expert.zip
     budget:
       gradient_steps: 15000
@@ -485,7 +503,7 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/kitchen/partial-scripted-v0
     file: dql-kitchen-partial-scripted.zip
-    sha256: e0645c0d4ab7ff873972fc8fc727f63d54064809fe0b2390786baa76cc9c48b9
+    sha256: 858f7f103fcee037684c7498efd86032b219014e29c9727195ac27a511f10ec8
     bundled_path: zoo/dql-kitchen-partial-scripted.zip
     budget:
       gradient_steps: 15000
@@ -523,7 +541,7 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/kitchen/mixed-scripted-v0
     file: dql-kitchen-mixed-scripted.zip
-    sha256: 1867e41c8547be19cf1d2e82599412e1ed4f59dd50eee980f70e158bdf05a7e6
+    sha256: bea6d4207228c0620499ec72deb6c76e6d0436a40be17822d1eef6f6f7875cea
     bundled_path: zoo/dql-kitchen-mixed-scripted.zip
     budget:
       gradient_steps: 15000
@@ -913,33 +931,24 @@ checkpoints:
       labeling_wall_time_s: about 1650 (DV teacher, 10 DDIM steps)
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 75.973
-      normalized_score_se: 4.475
-      mean_return: 169.28
-      return_se: 9.166
-      success_rate: 0.98
+      normalized_score: 95.928
+      normalized_score_se: 1.857
+      paper_score: 145.997
+      paper_score_se: 2.505
+      paper_metric: steps after the first arrival, on D4RL maze2d-umaze-v1's references
+      mean_return: 210.15
+      return_se: 3.803
+      success_rate: 1.0
       episodes: 100
-      decisions_per_second: 16272.3
+      decisions_per_second: 7311.1
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/pointmaze/umaze-v2
-      without_critic:
-        normalized_score: 32.66
-        normalized_score_se: 4.59
-        mean_return: 80.57
-        return_se: 9.402
-        success_rate: 0.59
-        episodes: 100
-        decisions_per_second: 45710.4
-        seed: 0
-        n_envs: 10
-        sampler:
-          n_candidates: 1
-          batch_precision: float32
-        dataset_id: habi-zoo/pointmaze/umaze-v2
       note: CPU budget, habitized from the bundled dv-maze2d-umaze (20,000 labeled states, 20 teacher candidates each); evaluated
         with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/umaze-v2 references
   hi-dql-maze2d-umaze:
@@ -961,33 +970,24 @@ checkpoints:
       seed: 0
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 1.855
-      normalized_score_se: 2.107
-      mean_return: 17.48
-      return_se: 4.316
-      success_rate: 0.21
+      normalized_score: 4.302
+      normalized_score_se: 1.769
+      paper_score: 5.753
+      paper_score_se: 3.758
+      paper_metric: steps after the first arrival, on D4RL maze2d-umaze-v1's references
+      mean_return: 22.49
+      return_se: 3.622
+      success_rate: 0.34
       episodes: 100
-      decisions_per_second: 15633.4
+      decisions_per_second: 8223.5
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/pointmaze/umaze-v2
-      without_critic:
-        normalized_score: 2.119
-        normalized_score_se: 2.378
-        mean_return: 18.02
-        return_se: 4.87
-        success_rate: 0.21
-        episodes: 100
-        decisions_per_second: 49498.5
-        seed: 0
-        n_envs: 10
-        sampler:
-          n_candidates: 1
-          batch_precision: float32
-        dataset_id: habi-zoo/pointmaze/umaze-v2
       note: CPU budget, habitized from the bundled dql-maze2d-umaze; evaluated with --episodes 100 --n-envs 10
   hi-maze2d-medium:
     algo: hi
@@ -1012,33 +1012,24 @@ checkpoints:
       labeling_wall_time_s: about 1640 (DV teacher, 10 plans x 10 DDIM steps, two jobs at once)
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 25.004
-      normalized_score_se: 5.864
-      mean_return: 104.21
-      return_se: 20.083
-      success_rate: 0.27
+      normalized_score: 68.379
+      normalized_score_se: 7.085
+      paper_score: 90.725
+      paper_score_se: 9.185
+      paper_metric: steps after the first arrival, on D4RL maze2d-medium-v1's references
+      mean_return: 252.75
+      return_se: 24.264
+      success_rate: 0.53
       episodes: 100
-      decisions_per_second: 20826.8
+      decisions_per_second: 7768.0
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/pointmaze/medium-v2
-      without_critic:
-        normalized_score: 35.879
-        normalized_score_se: 6.554
-        mean_return: 141.45
-        return_se: 22.446
-        success_rate: 0.29
-        episodes: 100
-        decisions_per_second: 58373.5
-        seed: 0
-        n_envs: 10
-        sampler:
-          n_candidates: 1
-          batch_precision: float32
-        dataset_id: habi-zoo/pointmaze/medium-v2
       note: CPU budget, habitized from the bundled dv-maze2d-medium (20,000 labeled states, 20 teacher candidates each); evaluated
         with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/medium-v2 references
   hi-dql-maze2d-medium:
@@ -1063,33 +1054,24 @@ checkpoints:
       train_wall_time_s: 837
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread, three jobs at once
     results:
-      normalized_score: 19.842
-      normalized_score_se: 2.532
-      mean_return: 86.53
-      return_se: 8.67
-      success_rate: 0.6
+      normalized_score: 18.861
+      normalized_score_se: 2.445
+      paper_score: 104.303
+      paper_score_se: 8.902
+      paper_metric: steps after the first arrival, on D4RL maze2d-medium-v1's references
+      mean_return: 83.17
+      return_se: 8.373
+      success_rate: 0.63
       episodes: 100
-      decisions_per_second: 15868.3
+      decisions_per_second: 11005.1
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/pointmaze/medium-v2
-      without_critic:
-        normalized_score: 13.362
-        normalized_score_se: 2.497
-        mean_return: 64.34
-        return_se: 8.55
-        success_rate: 0.46
-        episodes: 100
-        decisions_per_second: 33403.6
-        seed: 0
-        n_envs: 10
-        sampler:
-          n_candidates: 1
-          batch_precision: float32
-        dataset_id: habi-zoo/pointmaze/medium-v2
       note: CPU budget, habitized from the bundled dql-maze2d-medium (100,000 labeled states, 50 teacher candidates each,
         labeling included in the wall time); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/medium-v2
         references
@@ -1116,33 +1098,24 @@ checkpoints:
       labeling_wall_time_s: about 1630 (DV teacher, 10 plans x 10 DDIM steps, two jobs at once)
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 22.272
-      normalized_score_se: 5.189
-      mean_return: 105.0
-      return_se: 23.805
-      success_rate: 0.19
+      normalized_score: 25.749
+      normalized_score_se: 4.517
+      paper_score: 60.305
+      paper_score_se: 10.495
+      paper_metric: steps after the first arrival, on D4RL maze2d-large-v1's references
+      mean_return: 120.95
+      return_se: 20.725
+      success_rate: 0.28
       episodes: 100
-      decisions_per_second: 21304.0
+      decisions_per_second: 8187.6
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/pointmaze/large-v2
-      without_critic:
-        normalized_score: 7.72
-        normalized_score_se: 3.333
-        mean_return: 38.24
-        return_se: 15.29
-        success_rate: 0.06
-        episodes: 100
-        decisions_per_second: 64787.9
-        seed: 0
-        n_envs: 10
-        sampler:
-          n_candidates: 1
-          batch_precision: float32
-        dataset_id: habi-zoo/pointmaze/large-v2
       note: CPU budget, habitized from the bundled dv-maze2d-large (20,000 labeled states, 20 teacher candidates each); evaluated
         with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/large-v2 references
   hi-dql-maze2d-large:
@@ -1167,33 +1140,24 @@ checkpoints:
       train_wall_time_s: 877
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread, three jobs at once
     results:
-      normalized_score: 15.033
-      normalized_score_se: 1.786
-      mean_return: 71.79
-      return_se: 8.196
-      success_rate: 0.46
+      normalized_score: 12.956
+      normalized_score_se: 1.656
+      paper_score: 90.146
+      paper_score_se: 11.348
+      paper_metric: steps after the first arrival, on D4RL maze2d-large-v1's references
+      mean_return: 62.26
+      return_se: 7.596
+      success_rate: 0.43
       episodes: 100
-      decisions_per_second: 13726.3
+      decisions_per_second: 9387.2
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/pointmaze/large-v2
-      without_critic:
-        normalized_score: 13.351
-        normalized_score_se: 1.794
-        mean_return: 64.07
-        return_se: 8.233
-        success_rate: 0.41
-        episodes: 100
-        decisions_per_second: 33282.9
-        seed: 0
-        n_envs: 10
-        sampler:
-          n_candidates: 1
-          batch_precision: float32
-        dataset_id: habi-zoo/pointmaze/large-v2
       note: CPU budget, habitized from the bundled dql-maze2d-large (100,000 labeled states, 50 teacher candidates each, labeling
         included in the wall time); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/large-v2
         references
@@ -1220,33 +1184,24 @@ checkpoints:
       labeling_wall_time_s: 218
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 16.422
-      normalized_score_se: 0.589
-      mean_return: 514.195
-      return_se: 19.163
+      normalized_score: 19.297
+      normalized_score_se: 0.082
+      paper_score: 19.297
+      paper_score_se: 0.082
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 607.759
+      return_se: 2.658
       success_rate: null
       episodes: 100
-      decisions_per_second: 14983.6
+      decisions_per_second: 8914.7
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/hopper/medium-v0
-      without_critic:
-        normalized_score: 17.151
-        normalized_score_se: 0.56
-        mean_return: 537.909
-        return_se: 18.212
-        success_rate: null
-        episodes: 100
-        decisions_per_second: 47761.5
-        seed: 0
-        n_envs: 10
-        sampler:
-          n_candidates: 1
-          batch_precision: float32
-        dataset_id: habi-zoo/hopper/medium-v0
       note: habitized from dql-hopper-medium; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes
         100 --n-envs 10 on habi-zoo's regenerated hopper-medium data
   hi-hopper-medium-replay:
@@ -1272,33 +1227,24 @@ checkpoints:
       labeling_wall_time_s: 278
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 17.955
-      normalized_score_se: 0.153
-      mean_return: 564.095
-      return_se: 4.978
+      normalized_score: 18.544
+      normalized_score_se: 0.05
+      paper_score: 18.544
+      paper_score_se: 0.05
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 583.253
+      return_se: 1.615
       success_rate: null
       episodes: 100
-      decisions_per_second: 15408.5
+      decisions_per_second: 10547.1
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/hopper/medium-replay-v0
-      without_critic:
-        normalized_score: 18.099
-        normalized_score_se: 0.233
-        mean_return: 568.78
-        return_se: 7.567
-        success_rate: null
-        episodes: 100
-        decisions_per_second: 43568.3
-        seed: 0
-        n_envs: 10
-        sampler:
-          n_candidates: 1
-          batch_precision: float32
-        dataset_id: habi-zoo/hopper/medium-replay-v0
       note: habitized from dql-hopper-medium-replay; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes
         100 --n-envs 10 on habi-zoo's regenerated hopper-medium-replay data
   hi-hopper-medium-expert:
@@ -1324,33 +1270,24 @@ checkpoints:
       labeling_wall_time_s: 316
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 0.912
-      normalized_score_se: 0.004
-      mean_return: 9.422
-      return_se: 0.115
+      normalized_score: 0.926
+      normalized_score_se: 0.002
+      paper_score: 0.926
+      paper_score_se: 0.002
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 9.863
+      return_se: 0.064
       success_rate: null
       episodes: 100
-      decisions_per_second: 15750.0
+      decisions_per_second: 6178.7
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/hopper/medium-expert-v0
-      without_critic:
-        normalized_score: 0.924
-        normalized_score_se: 0.007
-        mean_return: 9.791
-        return_se: 0.216
-        success_rate: null
-        episodes: 100
-        decisions_per_second: 41287.9
-        seed: 0
-        n_envs: 10
-        sampler:
-          n_candidates: 1
-          batch_precision: float32
-        dataset_id: habi-zoo/hopper/medium-expert-v0
       note: habitized from dql-hopper-medium-expert; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes
         100 --n-envs 10 on habi-zoo's regenerated hopper-medium-expert data
   hi-halfcheetah-medium:
@@ -1376,33 +1313,24 @@ checkpoints:
       labeling_wall_time_s: 201
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 48.903
-      normalized_score_se: 0.108
-      mean_return: 5791.26
-      return_se: 13.444
+      normalized_score: 48.917
+      normalized_score_se: 0.069
+      paper_score: 48.917
+      paper_score_se: 0.069
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 5792.983
+      return_se: 8.624
       success_rate: null
       episodes: 100
-      decisions_per_second: 16734.5
+      decisions_per_second: 9835.2
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/halfcheetah/medium-v0
-      without_critic:
-        normalized_score: 48.972
-        normalized_score_se: 0.087
-        mean_return: 5799.82
-        return_se: 10.758
-        success_rate: null
-        episodes: 100
-        decisions_per_second: 39230.2
-        seed: 0
-        n_envs: 10
-        sampler:
-          n_candidates: 1
-          batch_precision: float32
-        dataset_id: habi-zoo/halfcheetah/medium-v0
       note: habitized from dql-halfcheetah-medium; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes
         100 --n-envs 10 on habi-zoo's regenerated halfcheetah-medium data
   hi-halfcheetah-medium-replay:
@@ -1428,33 +1356,24 @@ checkpoints:
       labeling_wall_time_s: 331
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 43.632
-      normalized_score_se: 0.086
-      mean_return: 5136.806
-      return_se: 10.697
+      normalized_score: 44.139
+      normalized_score_se: 0.081
+      paper_score: 44.139
+      paper_score_se: 0.081
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 5199.815
+      return_se: 10.008
       success_rate: null
       episodes: 100
-      decisions_per_second: 3823.9
+      decisions_per_second: 9703.4
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/halfcheetah/medium-replay-v0
-      without_critic:
-        normalized_score: 43.184
-        normalized_score_se: 0.128
-        mean_return: 5081.211
-        return_se: 15.904
-        success_rate: null
-        episodes: 100
-        decisions_per_second: 49819.2
-        seed: 0
-        n_envs: 10
-        sampler:
-          n_candidates: 1
-          batch_precision: float32
-        dataset_id: habi-zoo/halfcheetah/medium-replay-v0
       note: habitized from dql-halfcheetah-medium-replay; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval
         --episodes 100 --n-envs 10 on habi-zoo's regenerated halfcheetah-medium-replay data
   hi-halfcheetah-medium-expert:
@@ -1480,33 +1399,24 @@ checkpoints:
       labeling_wall_time_s: 199
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 2.219
-      normalized_score_se: 0.159
-      mean_return: -4.735
-      return_se: 19.69
+      normalized_score: 2.693
+      normalized_score_se: 0.224
+      paper_score: 2.693
+      paper_score_se: 0.224
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 54.162
+      return_se: 27.857
       success_rate: null
       episodes: 100
-      decisions_per_second: 17044.3
+      decisions_per_second: 10982.9
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/halfcheetah/medium-expert-v0
-      without_critic:
-        normalized_score: 2.135
-        normalized_score_se: 0.183
-        mean_return: -15.149
-        return_se: 22.693
-        success_rate: null
-        episodes: 100
-        decisions_per_second: 49482.7
-        seed: 0
-        n_envs: 10
-        sampler:
-          n_candidates: 1
-          batch_precision: float32
-        dataset_id: habi-zoo/halfcheetah/medium-expert-v0
       note: habitized from dql-halfcheetah-medium-expert; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval
         --episodes 100 --n-envs 10 on habi-zoo's regenerated halfcheetah-medium-expert data
   hi-walker2d-medium:
@@ -1532,33 +1442,24 @@ checkpoints:
       labeling_wall_time_s: 335
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 9.422
-      normalized_score_se: 0.145
-      mean_return: 434.159
-      return_se: 6.642
+      normalized_score: 9.692
+      normalized_score_se: 0.102
+      paper_score: 9.692
+      paper_score_se: 0.102
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 446.557
+      return_se: 4.662
       success_rate: null
       episodes: 100
-      decisions_per_second: 15504.7
+      decisions_per_second: 4250.8
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/walker2d/medium-v0
-      without_critic:
-        normalized_score: 10.084
-        normalized_score_se: 0.107
-        mean_return: 464.566
-        return_se: 4.898
-        success_rate: null
-        episodes: 100
-        decisions_per_second: 36191.3
-        seed: 0
-        n_envs: 10
-        sampler:
-          n_candidates: 1
-          batch_precision: float32
-        dataset_id: habi-zoo/walker2d/medium-v0
       note: habitized from dql-walker2d-medium; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes
         100 --n-envs 10 on habi-zoo's regenerated walker2d-medium data
   hi-walker2d-medium-replay:
@@ -1584,33 +1485,24 @@ checkpoints:
       labeling_wall_time_s: 184
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 10.704
-      normalized_score_se: 0.414
-      mean_return: 492.993
-      return_se: 19.002
+      normalized_score: 9.62
+      normalized_score_se: 0.402
+      paper_score: 9.62
+      paper_score_se: 0.402
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 443.264
+      return_se: 18.456
       success_rate: null
       episodes: 100
-      decisions_per_second: 15319.0
+      decisions_per_second: 5485.8
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/walker2d/medium-replay-v0
-      without_critic:
-        normalized_score: 6.551
-        normalized_score_se: 0.545
-        mean_return: 302.381
-        return_se: 24.998
-        success_rate: null
-        episodes: 100
-        decisions_per_second: 36549.8
-        seed: 0
-        n_envs: 10
-        sampler:
-          n_candidates: 1
-          batch_precision: float32
-        dataset_id: habi-zoo/walker2d/medium-replay-v0
       note: habitized from dql-walker2d-medium-replay; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval
         --episodes 100 --n-envs 10 on habi-zoo's regenerated walker2d-medium-replay data
   hi-walker2d-medium-expert:
@@ -1636,33 +1528,24 @@ checkpoints:
       labeling_wall_time_s: 379
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 17.349
-      normalized_score_se: 0.506
-      mean_return: 798.081
-      return_se: 23.238
+      normalized_score: 13.528
+      normalized_score_se: 0.717
+      paper_score: 13.528
+      paper_score_se: 0.717
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 622.632
+      return_se: 32.904
       success_rate: null
       episodes: 100
-      decisions_per_second: 13361.3
+      decisions_per_second: 5408.2
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/walker2d/medium-expert-v0
-      without_critic:
-        normalized_score: 17.878
-        normalized_score_se: 0.686
-        mean_return: 822.359
-        return_se: 31.486
-        success_rate: null
-        episodes: 100
-        decisions_per_second: 40057.7
-        seed: 0
-        n_envs: 10
-        sampler:
-          n_candidates: 1
-          batch_precision: float32
-        dataset_id: habi-zoo/walker2d/medium-expert-v0
       note: habitized from dql-walker2d-medium-expert; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval
         --episodes 100 --n-envs 10 on habi-zoo's regenerated walker2d-medium-expert data
   hi-kitchen-complete:
@@ -1723,15 +1606,20 @@ checkpoints:
       labeling_wall_time_s: about 930 (DV teacher, 10 DDIM steps)
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 0.5
-      normalized_score_se: 0.35
-      mean_return: 0.02
-      return_se: 0.014
+      normalized_score: 0.0
+      normalized_score_se: 0.0
+      paper_score: 0.0
+      paper_score_se: 0.0
+      paper_metric: sub-tasks done x 25
+      mean_return: 0.0
+      return_se: 0.0
       success_rate: null
       episodes: 100
-      decisions_per_second: 7495.6
+      decisions_per_second: 6671.8
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32
@@ -1761,15 +1649,20 @@ checkpoints:
       labeling_wall_time_s: about 920 (DV teacher, 10 DDIM steps)
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 1.25
-      normalized_score_se: 0.545
-      mean_return: 0.05
-      return_se: 0.022
+      normalized_score: 0.0
+      normalized_score_se: 0.0
+      paper_score: 0.0
+      paper_score_se: 0.0
+      paper_metric: sub-tasks done x 25
+      mean_return: 0.0
+      return_se: 0.0
       success_rate: null
       episodes: 100
-      decisions_per_second: 7167.2
+      decisions_per_second: 6106.6
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 5
         batch_precision: float32

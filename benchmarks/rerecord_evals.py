@@ -2,6 +2,7 @@
 
     python -m benchmarks.rerecord_evals                      # every file in zoo/evals
     python -m benchmarks.rerecord_evals --only hi- dql-      # files whose names start so
+    python -m benchmarks.rerecord_evals --table              # print the main results as one table
 
 ``zoo/evals/<name>.json`` is the registry entry's main result: it is re-evaluated with the bundled
 file's own inference settings, and ``checkpoints.yaml`` gets its new results. The variants beside
@@ -16,7 +17,7 @@ import json
 
 import torch
 
-from habi_zoo.cli.evaluate import evaluate_models
+from habi_zoo.cli.evaluate import evaluate_models, format_table
 from habi_zoo.cli.zoo import eval_results
 from habi_zoo.evaluation import EPISODE_NOISE
 from habi_zoo.registry import load_registry, record_results
@@ -39,10 +40,19 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--only", nargs="*", default=[], help="prefixes of the files to redo")
     parser.add_argument("--skip-done", action="store_true", help="skip files already under the current protocol")
+    parser.add_argument("--table", action="store_true", help="only print the main results (docs/results.md)")
     args = parser.parse_args()
     torch.set_num_threads(1)
     evals = resource_path("zoo") / "evals"
     names = {n for n, e in load_registry().items() if e.status == "bundled"}
+    if args.table:
+        rows = [
+            json.loads((evals / f"{n}.json").read_text())[0] for n in sorted(names) if (evals / f"{n}.json").is_file()
+        ]
+        current = [r for r in rows if r.get("noise") == EPISODE_NOISE]
+        print(format_table(current))
+        print(f"\n{len(rows) - len(current)} main results not yet re-recorded under the current protocol")
+        return
     for path in sorted(evals.glob("*.json")):
         if args.only and not any(path.stem.startswith(p) for p in args.only):
             continue

@@ -125,7 +125,7 @@ def format_table(rows: list[dict[str, Any]]) -> str:
             f"| {r['name']} | {r['algo']} | {r['task']} | {r['dataset_id']} | {r['episodes']} | {score} | {paper} "
             f"| {r['mean_return']:.1f} +- {r['return_se']:.1f} | {success} | {r['decisions_per_second']:,.1f} |"
         )
-    metrics = sorted({f"{r['task']}: {r['paper_metric']}" for r in rows if "paper_metric" in r})
+    metrics = sorted({r["paper_metric"] for r in rows if "paper_metric" in r})
     if metrics:
         lines.append("")
         lines.append(

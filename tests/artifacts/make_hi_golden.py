@@ -1,23 +1,13 @@
 """Writes the golden HI checkpoint and its expected actions (the files are committed).
 
-    python tests/artifacts/make_hi_golden.py                  # train and save a new checkpoint
-    python tests/artifacts/make_hi_golden.py --actions-only   # re-record the committed one's actions
-
-``--actions-only`` is for a deliberate change of what ``predict`` returns; the checkpoint stays.
+python tests/artifacts/make_hi_golden.py                  # train and save a new checkpoint
+python tests/artifacts/make_hi_golden.py --actions-only   # re-record the committed one's actions
 """
-
-import json
-import sys
-from pathlib import Path
-
-import numpy as np
-import torch
 
 from habi_zoo import DQL, HI
 from tests.algos.dql.helpers import TINY, dict_dataset
 from tests.algos.hi.test_hi import TINY_HI
-
-HERE = Path(__file__).parent
+from tests.artifacts.golden import write_golden
 
 
 def train() -> HI:
@@ -27,20 +17,5 @@ def train() -> HI:
     return model.learn(40, log_interval=0)
 
 
-def main(actions_only: bool = False) -> None:
-    torch.set_num_threads(1)
-    if actions_only:
-        model = HI.load(HERE / "hi_golden.zip")
-    else:
-        model = train()
-        model.save(HERE / "hi_golden.zip")
-    rng = np.random.default_rng(3)
-    observations = {"observation": rng.normal(size=(4, 3)).tolist(), "desired_goal": rng.normal(size=(4, 2)).tolist()}
-    actions, _ = model.predict({k: np.asarray(v) for k, v in observations.items()}, deterministic=True)
-    (HERE / "hi_golden.json").write_text(
-        json.dumps({"observations": observations, "actions": actions.tolist()}, indent=1)
-    )
-
-
 if __name__ == "__main__":
-    main(actions_only="--actions-only" in sys.argv[1:])
+    write_golden("hi", HI, train, rng_seed=3, rows=4)

@@ -21,13 +21,25 @@ checkpoints:
       seed: 0
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 6.508
-      normalized_score_se: 2.316
-      mean_return: 27.01
-      return_se: 4.743
-      success_rate: 0.32
+      normalized_score: 16.484
+      normalized_score_se: 1.302
+      paper_score: 90.051
+      paper_score_se: 5.985
+      paper_metric: steps after the first arrival, on D4RL maze2d-umaze-v1's references
+      mean_return: 47.44
+      return_se: 2.666
+      success_rate: 0.86
       episodes: 100
-      decisions_per_second: 1302.6
+      decisions_per_second: 320.7
+      seed: 0
+      n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
+      sampler:
+        n_candidates: 50
+        selection: softmax
+        temperature: 1.0
+        inference_actor: ema
       dataset_id: habi-zoo/pointmaze/umaze-v2
       note: CPU budget (2% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10 on
         habi-zoo/pointmaze/umaze-v2 references
@@ -52,19 +64,25 @@ checkpoints:
       train_wall_time_s: 805
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread, two or three jobs at once
     results:
-      normalized_score: 21.711
-      normalized_score_se: 3.371
-      mean_return: 92.93
-      return_se: 11.543
-      success_rate: 0.65
+      normalized_score: 23.15
+      normalized_score_se: 2.805
+      paper_score: 115.106
+      paper_score_se: 8.433
+      paper_metric: steps after the first arrival, on D4RL maze2d-medium-v1's references
+      mean_return: 97.86
+      return_se: 9.605
+      success_rate: 0.7
       episodes: 100
-      decisions_per_second: 1711.7
+      decisions_per_second: 890.1
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 50
-        selection: softmax
+        selection: argmax
         temperature: 1.0
+        inference_actor: ema
       dataset_id: habi-zoo/pointmaze/medium-v2
       note: CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/medium-v2
         references
@@ -89,19 +107,25 @@ checkpoints:
       train_wall_time_s: 1090
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread, three jobs at once
     results:
-      normalized_score: 15.626
-      normalized_score_se: 1.83
-      mean_return: 74.51
-      return_se: 8.395
-      success_rate: 0.46
+      normalized_score: 16.35
+      normalized_score_se: 1.766
+      paper_score: 107.243
+      paper_score_se: 11.407
+      paper_metric: steps after the first arrival, on D4RL maze2d-large-v1's references
+      mean_return: 77.83
+      return_se: 8.104
+      success_rate: 0.5
       episodes: 100
-      decisions_per_second: 1083.6
+      decisions_per_second: 999.2
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 50
-        selection: softmax
+        selection: argmax
         temperature: 1.0
+        inference_actor: ema
       dataset_id: habi-zoo/pointmaze/large-v2
       note: CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/large-v2
         references
@@ -127,19 +151,25 @@ checkpoints:
       train_wall_time_s: 975
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 16.742
-      normalized_score_se: 0.252
-      mean_return: 524.613
-      return_se: 8.213
+      normalized_score: 39.026
+      normalized_score_se: 0.942
+      paper_score: 39.026
+      paper_score_se: 0.942
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 1249.859
+      return_se: 30.658
       success_rate: null
       episodes: 100
-      decisions_per_second: 706.4
+      decisions_per_second: 403.0
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 50
         selection: softmax
         temperature: 1.0
+        inference_actor: online
       dataset_id: habi-zoo/hopper/medium-v0
       note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
         on habi-zoo's regenerated hopper-medium data (D4RL's procedure, not D4RL's files)
@@ -165,19 +195,25 @@ checkpoints:
       train_wall_time_s: 1176
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 18.727
-      normalized_score_se: 0.05
-      mean_return: 589.226
-      return_se: 1.618
+      normalized_score: 18.985
+      normalized_score_se: 0.046
+      paper_score: 18.985
+      paper_score_se: 0.046
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 597.601
+      return_se: 1.501
       success_rate: null
       episodes: 100
-      decisions_per_second: 736.9
+      decisions_per_second: 422.5
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 50
-        selection: softmax
+        selection: argmax
         temperature: 1.0
+        inference_actor: ema
       dataset_id: habi-zoo/hopper/medium-replay-v0
       note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
         on habi-zoo's regenerated hopper-medium-replay data (D4RL's procedure, not D4RL's files)
@@ -203,19 +239,25 @@ checkpoints:
       train_wall_time_s: 1578
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 0.967
-      normalized_score_se: 0.009
-      mean_return: 11.187
-      return_se: 0.295
+      normalized_score: 39.667
+      normalized_score_se: 2.038
+      paper_score: 39.667
+      paper_score_se: 2.038
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 1270.726
+      return_se: 66.317
       success_rate: null
       episodes: 100
-      decisions_per_second: 523.9
+      decisions_per_second: 369.3
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 50
         selection: softmax
         temperature: 1.0
+        inference_actor: online
       dataset_id: habi-zoo/hopper/medium-expert-v0
       note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
         on habi-zoo's regenerated hopper-medium-expert data (D4RL's procedure, not D4RL's files)
@@ -374,19 +416,25 @@ checkpoints:
       train_wall_time_s: 1200
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 9.174
-      normalized_score_se: 0.15
-      mean_return: 422.791
-      return_se: 6.896
+      normalized_score: 13.043
+      normalized_score_se: 0.371
+      paper_score: 13.043
+      paper_score_se: 0.371
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 600.406
+      return_se: 17.015
       success_rate: null
       episodes: 100
-      decisions_per_second: 742.9
+      decisions_per_second: 369.8
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 50
         selection: softmax
         temperature: 1.0
+        inference_actor: online
       dataset_id: habi-zoo/walker2d/medium-v0
       note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
         on habi-zoo's regenerated walker2d-medium data (D4RL's procedure, not D4RL's files)
@@ -412,19 +460,25 @@ checkpoints:
       train_wall_time_s: 1092
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 11.148
-      normalized_score_se: 0.536
-      mean_return: 513.409
-      return_se: 24.607
+      normalized_score: 12.365
+      normalized_score_se: 0.426
+      paper_score: 12.365
+      paper_score_se: 0.426
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 569.271
+      return_se: 19.578
       success_rate: null
       episodes: 100
-      decisions_per_second: 681.3
+      decisions_per_second: 381.2
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 50
         selection: softmax
         temperature: 1.0
+        inference_actor: ema
       dataset_id: habi-zoo/walker2d/medium-replay-v0
       note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
         on habi-zoo's regenerated walker2d-medium-replay data (D4RL's procedure, not D4RL's files)
@@ -450,19 +504,25 @@ checkpoints:
       train_wall_time_s: 1027
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 13.395
-      normalized_score_se: 0.609
-      mean_return: 616.553
-      return_se: 27.962
+      normalized_score: 27.15
+      normalized_score_se: 1.413
+      paper_score: 27.15
+      paper_score_se: 1.413
+      paper_metric: D4RL's references (d4rl/infos.py)
+      mean_return: 1247.981
+      return_se: 64.873
       success_rate: null
       episodes: 100
-      decisions_per_second: 365.6
+      decisions_per_second: 383.5
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 50
         selection: softmax
         temperature: 1.0
+        inference_actor: ema
       dataset_id: habi-zoo/walker2d/medium-expert-v0
       note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
         on habi-zoo's regenerated walker2d-medium-expert data (D4RL's procedure, not D4RL's files)
@@ -519,19 +579,25 @@ checkpoints:
       train_wall_time_s: 1041
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 5.5
-      normalized_score_se: 1.036
-      mean_return: 0.22
-      return_se: 0.041
+      normalized_score: 6.25
+      normalized_score_se: 1.083
+      paper_score: 6.25
+      paper_score_se: 1.083
+      paper_metric: sub-tasks done x 25
+      mean_return: 0.25
+      return_se: 0.043
       success_rate: null
       episodes: 100
-      decisions_per_second: 702.9
+      decisions_per_second: 262.2
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 50
         selection: softmax
         temperature: 1.0
+        inference_actor: ema
       dataset_id: habi-zoo/kitchen/partial-scripted-v0
       note: CPU budget (1.5% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
         on habi-zoo/kitchen/partial-scripted-v0 (scripted demonstrations, not D4RL's)
@@ -557,19 +623,25 @@ checkpoints:
       train_wall_time_s: 1032
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 0.0
-      normalized_score_se: 0.0
-      mean_return: 0.0
-      return_se: 0.0
+      normalized_score: 2.5
+      normalized_score_se: 0.75
+      paper_score: 2.5
+      paper_score_se: 0.75
+      paper_metric: sub-tasks done x 25
+      mean_return: 0.1
+      return_se: 0.03
       success_rate: null
       episodes: 100
-      decisions_per_second: 663.9
+      decisions_per_second: 252.6
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 50
         selection: softmax
         temperature: 1.0
+        inference_actor: online
       dataset_id: habi-zoo/kitchen/mixed-scripted-v0
       note: CPU budget (1.5% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
         on habi-zoo/kitchen/mixed-scripted-v0 (scripted demonstrations, not D4RL's)

@@ -691,15 +691,20 @@ checkpoints:
       eval_sampling_steps: 10
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 58.191
-      normalized_score_se: 5.113
-      mean_return: 132.86
-      return_se: 10.473
-      success_rate: 0.7
+      normalized_score: 100.859
+      normalized_score_se: 1.852
+      paper_score: 144.403
+      paper_score_se: 2.676
+      paper_metric: steps after the first arrival, on D4RL maze2d-umaze-v1's references
+      mean_return: 220.25
+      return_se: 3.793
+      success_rate: 1.0
       episodes: 100
-      decisions_per_second: 53.8
+      decisions_per_second: 11.6
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 10
         sampling_steps: 10

@@ -128,9 +128,9 @@ def evaluate(
     envs are batched into one ``predict`` call per step.
 
     - ``deterministic=True``: episode i draws its sampler noise from its own stream, seeded from
-      ``seed + i`` (:meth:`~habi_zoo.common.noise.NoiseStreams.for_episodes`). Each episode then depends on its
-      seed alone: episodes are independent, and the same whatever ``n_envs`` or split over
-      processes (habi_zoo.distributed) plays them.
+      ``seed + i`` (:meth:`~habi_zoo.common.noise.NoiseStreams.for_episodes`). Each episode then
+      depends on its seed alone: episodes are independent, and the same whatever ``n_envs`` or
+      split over processes (habi_zoo.distributed) plays them.
     - ``deterministic=False``: the model's own generator, seeded once with ``seed``, serves the
       whole batch (``predict()`` as a user loop calls it); episodes then depend on ``n_envs``.
 

@@ -36,6 +36,7 @@ lint: install
 	$(PY) -m ruff check habi_zoo tests benchmarks notebooks
 	$(PY) -m ruff format --check habi_zoo tests benchmarks notebooks
 	$(PY) -m mypy
+	$(VENV)/bin/lint-imports
 
 # The main job on the bundled checkpoints: the habit beside its diffusion teacher, same episodes.
 DEMO_EPISODES ?= 10

@@ -11,10 +11,10 @@ from __future__ import annotations
 import minari
 import numpy as np
 
-from habi_zoo.data.generate.kitchen import LEVELS
-from habi_zoo.data.generate.kitchen_scripts import TASKS as SUBTASKS
 from habi_zoo.data.minari_io import is_local
 from habi_zoo.data.tasks import get_task
+from habi_zoo.datagen.kitchen import LEVELS
+from habi_zoo.datagen.kitchen_scripts import TASKS as SUBTASKS
 
 
 def main() -> None:

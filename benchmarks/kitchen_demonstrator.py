@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from habi_zoo.data.generate.kitchen_demonstrator import TASKS, DemoSettings, make_kitchen_env, run_episode
+from habi_zoo.datagen.kitchen_demonstrator import TASKS, DemoSettings, make_kitchen_env, run_episode
 
 SEQUENCE = ("microwave", "kettle", "light switch", "slide cabinet")
 D4RL_HORIZON = 280  # max_episode_steps of FrankaKitchen-v1 and D4RL's kitchen tasks

@@ -16,8 +16,8 @@ import json
 import minari
 import numpy as np
 
-from habi_zoo.data.generate.locomotion import ENVS, LEVELS, dataset_id_for
 from habi_zoo.data.minari_io import is_local
+from habi_zoo.datagen.locomotion import ENVS, LEVELS, dataset_id_for
 
 # D4RL v2's dataset sizes (transitions); medium returns are the approximate levels of the issue
 # and reference/data-recipes.md, not exact statistics of D4RL's files.

@@ -32,13 +32,27 @@ def reference_scores(task_or_dataset: str | OfflineDataset | Any) -> tuple[float
     return refs
 
 
+def scaled_score(values: Any, ref_min: float, ref_max: float) -> np.ndarray:
+    """100 * (value - ref_min) / (ref_max - ref_min), D4RL's normalization; same shape as ``values``."""
+    return 100.0 * (np.asarray(values, dtype=np.float64) - ref_min) / (ref_max - ref_min)
+
+
 def normalized_score(task_or_dataset: str | OfflineDataset | Any, returns: Any) -> np.ndarray:
-    """100 * (return - ref_min) / (ref_max - ref_min): Minari's normalized score, D4RL-scaled.
+    """Minari's normalized score, D4RL-scaled, on the dataset's own references.
 
     ``returns`` is a scalar or an array of episode returns; the result has the same shape.
     """
-    lo, hi = reference_scores(task_or_dataset)
-    return 100.0 * (np.asarray(returns, dtype=np.float64) - lo) / (hi - lo)
+    return scaled_score(returns, *reference_scores(task_or_dataset))
+
+
+def model_scores(model: Any, returns: list[float]) -> np.ndarray | None:
+    """Normalized scores with the model's training dataset's references: from the dataset when it is
+    on disk, else as recorded in the checkpoint; None when neither is known."""
+    try:
+        return normalized_score(model.dataset_id, returns)
+    except Exception:  # the dataset is not on this machine
+        refs = getattr(model, "dataset_ref_scores", None)
+        return None if refs is None else scaled_score(returns, *refs)
 
 
 def paper_return(scoring: PaperScoring, rewards: Any) -> float:
@@ -57,8 +71,8 @@ def paper_scores(task: str, episode_rewards: list[Any]) -> np.ndarray | None:
     scoring = get_task(task).paper_scoring
     if scoring is None:
         return None
-    raw = np.array([paper_return(scoring, rewards) for rewards in episode_rewards])
-    return 100.0 * (raw - scoring.ref_min) / (scoring.ref_max - scoring.ref_min)
+    raw = [paper_return(scoring, rewards) for rewards in episode_rewards]
+    return scaled_score(raw, scoring.ref_min, scoring.ref_max)
 
 
 EPISODE_NOISE = "episode streams: NoiseStreams.for_episodes(seed + i)"
@@ -141,7 +155,7 @@ def evaluate(
 
     from tqdm.auto import tqdm
 
-    from habi_zoo.common.base_class import OfflineAlgorithm
+    from habi_zoo.algos.base import OfflineAlgorithm
     from habi_zoo.common.noise import NoiseStreams
     from habi_zoo.envs import make_env
 

@@ -128,7 +128,24 @@ def availability(entry: Entry) -> str:
 
 
 def registry_rows() -> list[dict[str, Any]]:
-    return [
-        {"name": name, "algo": e.algo, "task": e.task, "availability": availability(e)}
-        for name, e in load_registry().items()
-    ]
+    """One row per registry entry: name, algo, status, task, dataset, its recorded score and
+    decisions/s (None when it has none), where its file is now, and why it has none (not_trained)."""
+    rows = []
+    for name, e in load_registry().items():
+        results = e.results or {}
+        rows.append(
+            {
+                "name": name,
+                "algo": e.algo,
+                "status": e.status,
+                "task": e.task,
+                "dataset_id": e.dataset_id,
+                "normalized_score": results.get("normalized_score"),
+                "normalized_score_se": results.get("normalized_score_se"),
+                "paper_score": results.get("paper_score"),
+                "decisions_per_second": results.get("decisions_per_second"),
+                "availability": availability(e),
+                "reason": e.reason,
+            }
+        )
+    return rows

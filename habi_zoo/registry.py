@@ -17,12 +17,12 @@ from typing import Any
 
 import yaml
 
+from habi_zoo.common.checkpoint import read_header
 from habi_zoo.common.naming import did_you_mean
 from habi_zoo.data.tasks import TASKS
 from habi_zoo.resources import checkpoints_file, resource_path
 
 REGISTRY_FORMAT_VERSION = 1
-ALGOS = ("dql", "dv", "hi")
 STATUSES = ("bundled", "hub", "not_trained")
 
 
@@ -88,10 +88,10 @@ def load_registry(path: Path | None = None) -> dict[str, Entry]:
             if key not in allowed:
                 raise RegistryError(f"{path}: entry {name!r} has unknown key {key!r}.{did_you_mean(key, allowed)}")
         entry = Entry(**raw)
-        if entry.algo not in ALGOS or entry.task not in TASKS:
+        if not name.startswith(f"{entry.algo}-") or entry.task not in TASKS:
             raise RegistryError(
                 f"{path}: entry {name!r} has algo {entry.algo!r} / task {entry.task!r}; "
-                f"algo must be one of {ALGOS} and task a known task"
+                "its name must start with its algo (as in hi-maze2d-umaze) and its task must be a known task"
             )
         if entry.status not in STATUSES:
             raise RegistryError(f"{path}: entry {name!r} has status {entry.status!r}; expected one of {STATUSES}")
@@ -245,20 +245,17 @@ def bundle(
     The checkpoint must hold the entry's algorithm and task; an HI records its teacher's name,
     which becomes the entry's teacher. The copy is atomic, and the registry is written last.
     """
-    from habi_zoo.common.checkpoint import read_checkpoint
-
     registry = registry or registry_path()
     entries = load_registry(registry)
     if name not in entries:
         raise RegistryError(f"{name!r} is not in {registry}.{did_you_mean(name, entries)}")
     entry = entries[name]
-    config = read_checkpoint(source)[0]
-    algorithm, task = str(config.get("algorithm", "")).lower(), config.get("task")
-    if (algorithm, task) != (entry.algo, entry.task):
+    header = read_header(source)
+    if (header.algo, header.task) != (entry.algo, entry.task):
         raise RegistryError(
-            f"{source} holds {algorithm or '?'} on {task or '?'}; the entry {name!r} is {entry.algo} on {entry.task}"
+            f"{source} holds {header.algo} on {header.task or '?'}; the entry {name!r} is {entry.algo} on {entry.task}"
         )
-    if not config.get("dataset", {}).get("ref_scores"):
+    if not header.dataset.ref_scores:
         raise RegistryError(
             f"{source} records no reference scores of its dataset, so its scores could not be normalized "
             "where the dataset is absent; load it and save it again with the dataset on disk"
@@ -271,9 +268,9 @@ def bundle(
     os.replace(tmp, target)
     entry.status, entry.file, entry.sha256 = "bundled", target.name, sha256_file(target)
     entry.bundled_path, entry.reason = f"zoo/{target.name}", None
-    entry.dataset_id = config.get("dataset", {}).get("id", entry.dataset_id)
-    if algorithm == "hi" and config.get("teacher_name"):
-        entry.teacher = str(config["teacher_name"])
+    entry.dataset_id = header.dataset.id
+    if header.teacher_name:
+        entry.teacher = header.teacher_name
     entry.budget, entry.results = budget, results
     save_registry(entries, registry)
     return entry

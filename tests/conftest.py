@@ -32,7 +32,7 @@ def datasets_root(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
 @pytest.fixture(scope="session")
 def umaze_small(datasets_root: Path) -> str:
     """habi-zoo/pointmaze/umaze-v2 regenerated with 20k steps of the recipe."""
-    from habi_zoo.data.generate.pointmaze import PointMazeRecipe, generate_pointmaze
+    from habi_zoo.datagen.pointmaze import PointMazeRecipe, generate_pointmaze
 
     return generate_pointmaze(
         "maze2d-umaze", PointMazeRecipe(steps=SMALL_STEPS, ref_episodes=SMALL_REF_EPISODES), progress=False
@@ -42,7 +42,7 @@ def umaze_small(datasets_root: Path) -> str:
 @pytest.fixture(scope="session")
 def medium_small(datasets_root: Path) -> str:
     """habi-zoo/pointmaze/medium-v2 regenerated with 20k steps of the recipe."""
-    from habi_zoo.data.generate.pointmaze import PointMazeRecipe, generate_pointmaze
+    from habi_zoo.datagen.pointmaze import PointMazeRecipe, generate_pointmaze
 
     return generate_pointmaze(
         "maze2d-medium", PointMazeRecipe(steps=SMALL_STEPS, ref_episodes=SMALL_REF_EPISODES), progress=False

@@ -257,3 +257,35 @@ def test_bundle_records_file_budget_and_results_and_refuses_mismatches(
     assert saved.sha256 == entry.sha256 and saved.budget == {"gradient_steps": 5} and again.results == saved.results
     with pytest.raises(RegistryError, match="not bundled"):
         record_results("hi-kitchen-partial", {"normalized_score": 1.0}, registry)
+
+
+def test_every_registry_entry_names_a_known_algorithm_and_task() -> None:
+    from habi_zoo.algos import ALGORITHM_NAMES, algorithm_class
+
+    for name, entry in load_registry().items():
+        assert entry.algo in ALGORITHM_NAMES, name
+        assert name.startswith(f"{entry.algo}-") and entry.task in TASKS, name
+        assert algorithm_class(entry.algo).algorithm_name.lower() == entry.algo
+
+
+def test_list_prints_a_table_and_json(hub: FakeHub) -> None:
+    table = subprocess.run(
+        [sys.executable, "-m", "habi_zoo", "list"], env=dict(os.environ), capture_output=True, text=True, timeout=120
+    )
+    assert table.returncode == 0, table.stderr
+    header, rule, *rows = table.stdout.splitlines()
+    assert header.split() == ["name", "status", "task", "dataset", "score", "decisions/s", "file"]
+    assert set(rule.replace(" ", "")) == {"-"}
+    umaze = next(line for line in rows if line.startswith("hi-maze2d-umaze "))
+    recorded = load_registry()["hi-maze2d-umaze"].results or {}
+    assert f"{recorded['normalized_score']:.1f}" in umaze and "bundled" in umaze
+    as_json = subprocess.run(
+        [sys.executable, "-m", "habi_zoo", "list", "--json", "--algo", "dv"],
+        env=dict(os.environ),
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    parsed = json.loads(as_json.stdout)
+    assert parsed and {r["algo"] for r in parsed} == {"dv"}
+    assert {r["name"] for r in parsed} == {n for n, e in load_registry().items() if e.algo == "dv"}

@@ -28,8 +28,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--stochastic",
         action="store_true",
-        help="fresh sampler noise at every decision, seeded with the episode's seed (default: deterministic, "
-        "the same noise at every call, so episodes from nearby starts look alike)",
+        help="sample with the model's own generator, reseeded with each episode's seed (default: each "
+        "episode's own noise stream, seeded with the episode's seed, as habi-zoo eval plays it)",
     )
     return parser
 

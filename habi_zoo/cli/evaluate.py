@@ -9,25 +9,19 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from habi_zoo.cli.train import parse_overrides, run_dirs
+from habi_zoo.algos import ALGORITHM_NAMES
+from habi_zoo.algos.hyperparams import parse_overrides
 from habi_zoo.common.checkpoint import CheckpointError
+from habi_zoo.common.ray_runtime import RayNotInstalledError
 from habi_zoo.data.tasks import UnknownTaskError, get_task
-from habi_zoo.distributed.runtime import RayNotInstalledError
 from habi_zoo.registry import RegistryError
-
-
-def newest_run_model(log_folder: Path, algo: str, task: str) -> Path:
-    for run in reversed(run_dirs(log_folder, algo, task)):
-        final = run / f"{algo}-{task}.zip"
-        if final.is_file():
-            return final
-    raise FileNotFoundError(f"no finished {algo} run on {task} under {log_folder}")
+from habi_zoo.runs.folders import newest_finished_model
 
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="habi-zoo eval", description="Evaluate checkpoints side by side.")
     parser.add_argument("names", nargs="*", help="checkpoint paths, registry names or hub repo ids")
-    parser.add_argument("--algo", choices=["dql", "dv", "hi"], help="with --env: the newest local run")
+    parser.add_argument("--algo", choices=ALGORITHM_NAMES, help="with --env: the newest local run")
     parser.add_argument("--env", metavar="TASK")
     parser.add_argument("-f", "--log-folder", type=Path, default=Path("logs"))
     parser.add_argument("--episodes", type=int, default=10)
@@ -66,7 +60,7 @@ def evaluate_models(
     """One summary row per model. With ``use_ray`` (a local Ray) or ``ray_address`` the episodes are
     split over Ray workers; each episode is the single process's."""
     from habi_zoo.algos import load_model
-    from habi_zoo.evaluation import EPISODE_NOISE, evaluate
+    from habi_zoo.evaluation import EPISODE_NOISE, evaluate, model_scores
 
     rows = []
     for name in names:
@@ -92,22 +86,6 @@ def evaluate_models(
             | {"returns": result.returns, "action_digests": result.action_digests}
         )
     return rows
-
-
-def model_scores(model: Any, returns: list[float]) -> Any:
-    """Normalized scores with the training dataset's own references: from the dataset when it is on
-    disk, else as recorded in the checkpoint; None when neither is known."""
-    import numpy as np
-
-    from habi_zoo.evaluation import normalized_score
-
-    try:
-        return normalized_score(model.dataset_id, returns)
-    except Exception:  # the dataset is not on this machine
-        refs = getattr(model, "dataset_ref_scores", None)
-        if refs is None:
-            return None
-        return 100.0 * (np.asarray(returns, dtype=np.float64) - refs[0]) / (refs[1] - refs[0])
 
 
 def format_table(rows: list[dict[str, Any]]) -> str:
@@ -144,7 +122,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if not (args.algo and args.env):
             parser.error("--algo and --env go together")
         try:
-            names.append(str(newest_run_model(args.log_folder, args.algo, get_task(args.env).name)))
+            names.append(str(newest_finished_model(args.log_folder, args.algo, get_task(args.env).name)))
         except (UnknownTaskError, FileNotFoundError) as exc:
             print(f"error: {exc}", file=sys.stderr)
             return 2

@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable, Sequence
 
-from habi_zoo import __version__
+from habi_zoo.version import __version__
 
 
 def _commands() -> dict[str, Callable[[Sequence[str] | None], int]]:

@@ -11,16 +11,16 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from habi_zoo.cli.train import ALGO_NAMES
+from habi_zoo.algos import ALGORITHM_NAMES
+from habi_zoo.common.ray_runtime import RayNotInstalledError
 from habi_zoo.data.tasks import UnknownTaskError, get_task
-from habi_zoo.distributed.runtime import RayNotInstalledError
 
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="habi-zoo sweep", description="Train and evaluate every (task, seed) as a Ray job."
     )
-    parser.add_argument("--algo", required=True, choices=ALGO_NAMES)
+    parser.add_argument("--algo", required=True, choices=ALGORITHM_NAMES)
     parser.add_argument("--env", required=True, nargs="+", metavar="TASK")
     parser.add_argument("--seeds", default="0-4", help="a range (0-4) or a list (0,2,7); default 0-4")
     parser.add_argument(
@@ -47,7 +47,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    from habi_zoo.distributed.runtime import require_ray
+    from habi_zoo.common.ray_runtime import require_ray
     from habi_zoo.distributed.sweep import SweepJob, format_sweep_table, parse_seeds, run_sweep
 
     parser = build_parser()

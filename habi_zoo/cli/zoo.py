@@ -9,23 +9,62 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from habi_zoo.algos import ALGORITHM_NAMES
+from habi_zoo.hub import registry_rows
 from habi_zoo.registry import RegistryError
+
+LIST_COLUMNS = ("name", "status", "task", "dataset", "score", "decisions/s", "file")
+
+
+def format_registry_table(rows: Sequence[dict[str, Any]]) -> str:
+    """An aligned text table of :func:`habi_zoo.hub.registry_rows`; why an entry has no file follows it."""
+
+    def score(row: dict[str, Any]) -> str:
+        if row["normalized_score"] is None:
+            return "-"
+        se = row["normalized_score_se"]
+        return f"{row['normalized_score']:.1f}" + (f" +- {se:.1f}" if se is not None else "")
+
+    def where(row: dict[str, Any]) -> str:
+        return "not trained (see below)" if row["status"] == "not_trained" else str(row["availability"])
+
+    cells = [
+        (
+            r["name"],
+            r["status"],
+            r["task"],
+            r["dataset_id"] or "-",
+            score(r),
+            f"{r['decisions_per_second']:,.0f}" if r["decisions_per_second"] is not None else "-",
+            where(r),
+        )
+        for r in rows
+    ]
+    widths = [max(len(str(c)) for c in column) for column in zip(LIST_COLUMNS, *cells, strict=False)]
+    lines = [
+        "  ".join(str(c).ljust(w) for c, w in zip(line, widths, strict=True)).rstrip()
+        for line in [LIST_COLUMNS, *cells]
+    ]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    missing = [r for r in rows if r["status"] == "not_trained"]
+    if missing:
+        lines += ["", "not trained:"] + [
+            f"  {r['name']}: {r['availability'].removeprefix('not trained: ')}" for r in missing
+        ]
+    return "\n".join(lines)
 
 
 def list_main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="habi-zoo list", description="Every registry entry and where its file is.")
-    parser.add_argument("--algo", choices=["dql", "dv", "hi"], help="only this algorithm")
+    parser.add_argument("--algo", choices=ALGORITHM_NAMES, help="only this algorithm")
+    parser.add_argument("--json", action="store_true", help="print the rows as JSON")
     args = parser.parse_args(argv)
-    from habi_zoo.hub import registry_rows
-
     try:
         rows = [r for r in registry_rows() if args.algo in (None, r["algo"])]
     except RegistryError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    width = max(len(r["name"]) for r in rows)
-    for row in rows:
-        print(f"{row['name'].ljust(width)}  {row['availability']}")
+    print(json.dumps(rows, indent=2) if args.json else format_registry_table(rows))
     return 0
 
 

@@ -14,6 +14,7 @@ import os
 import platform
 import tempfile
 import zipfile
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -31,12 +32,114 @@ class CheckpointError(ValueError):
     """A checkpoint that cannot be used: unreadable, tampered, of an unknown version, or mismatched."""
 
 
+ENVELOPE_KEYS = ("format_version", "library_versions", "weights_sha256")
+"""What :func:`write_checkpoint` adds to a header: they describe the file, not the model."""
+
+
+@dataclass(frozen=True)
+class DatasetRecord:
+    """The training dataset's provenance: its id, checksum and (ref_min, ref_max) scores if known."""
+
+    id: str
+    checksum: str
+    ref_scores: tuple[float, float] | None = None
+
+
+@dataclass(frozen=True)
+class CheckpointHeader:
+    """``config.json`` of a checkpoint, typed: written by ``OfflineAlgorithm.save`` and read by
+    ``OfflineAlgorithm.load``, :func:`habi_zoo.algos.load_model` and the registry.
+
+    ``observation_space`` and ``action_space`` are Minari's JSON forms of the gymnasium spaces;
+    ``sampler`` holds the inference settings; ``extra`` an algorithm's own top-level fields
+    (e.g. HI's ``teacher_rule``).
+    """
+
+    algorithm: str
+    hyperparameters: dict[str, Any]
+    observation_space: dict[str, Any] | str
+    action_space: dict[str, Any] | str
+    obs_keys: list[str] | None
+    normalizer: dict[str, Any]
+    dataset: DatasetRecord
+    sampler: dict[str, Any] = field(default_factory=dict)
+    task: str | None = None
+    teacher_name: str | None = None
+    seed: int | None = None
+    num_timesteps: int = 0
+    extra: dict[str, Any] = field(default_factory=dict)
+    library_versions: dict[str, str] | None = None
+    """The versions that wrote the file (read back; a new save records the current ones)."""
+
+    @property
+    def algo(self) -> str:
+        """The algorithm's key as in registry names and ``--algo``: ``"HI"`` -> ``"hi"``."""
+        return self.algorithm.lower()
+
+    def to_json(self) -> dict[str, Any]:
+        """The JSON object of ``config.json`` (without the envelope :func:`write_checkpoint` adds)."""
+        refs = self.dataset.ref_scores
+        return {
+            "algorithm": self.algorithm,
+            "hyperparameters": self.hyperparameters,
+            "observation_space": self.observation_space,
+            "action_space": self.action_space,
+            "obs_keys": list(self.obs_keys) if self.obs_keys else None,
+            "normalizer": self.normalizer,
+            "sampler": self.sampler,
+            "dataset": {
+                "id": self.dataset.id,
+                "checksum": self.dataset.checksum,
+                "ref_scores": list(refs) if refs else None,
+            },
+            "task": self.task,
+            "teacher_name": self.teacher_name,
+            "seed": self.seed,
+            "num_timesteps": self.num_timesteps,
+            **self.extra,
+        }
+
+    @classmethod
+    def from_json(cls, raw: dict[str, Any], source: str = "config.json") -> CheckpointHeader:
+        """Parse ``config.json``; a missing or ill-typed field is a CheckpointError naming it."""
+        required = ("algorithm", "hyperparameters", "observation_space", "action_space", "normalizer", "dataset")
+        missing = [key for key in required if key not in raw]
+        if missing:
+            raise CheckpointError(f"{source}: config.json is incomplete: missing {', '.join(missing)}")
+        try:
+            dataset = raw["dataset"]
+            refs = dataset.get("ref_scores")
+            known = {f for f in cls.__dataclass_fields__ if f != "extra"}
+            return cls(
+                algorithm=str(raw["algorithm"]),
+                hyperparameters=dict(raw["hyperparameters"]),
+                observation_space=raw["observation_space"],
+                action_space=raw["action_space"],
+                obs_keys=list(raw["obs_keys"]) if raw.get("obs_keys") else None,
+                normalizer=dict(raw["normalizer"]),
+                dataset=DatasetRecord(
+                    str(dataset["id"]),
+                    str(dataset["checksum"]),
+                    (float(refs[0]), float(refs[1])) if refs else None,
+                ),
+                sampler=dict(raw.get("sampler") or {}),
+                task=raw.get("task"),
+                teacher_name=raw.get("teacher_name"),
+                seed=None if raw.get("seed") is None else int(raw["seed"]),
+                num_timesteps=int(raw.get("num_timesteps", 0)),
+                extra={k: v for k, v in raw.items() if k not in known and k not in ENVELOPE_KEYS},
+                library_versions=raw.get("library_versions"),
+            )
+        except (KeyError, TypeError, ValueError, AttributeError, IndexError) as exc:
+            raise CheckpointError(f"{source}: config.json is incomplete or invalid: {exc!r}") from exc
+
+
 def library_versions() -> dict[str, str]:
     import gymnasium
     import numpy
     import stable_baselines3
 
-    from habi_zoo import __version__
+    from habi_zoo.version import __version__
 
     return {
         "habi_zoo": __version__,
@@ -48,14 +151,19 @@ def library_versions() -> dict[str, str]:
     }
 
 
-def write_checkpoint(path: str | os.PathLike[str], config: dict[str, Any], tensors: dict[str, torch.Tensor]) -> Path:
-    """Write the zip atomically (temp file, then rename); adds ``.zip`` when the name has no suffix."""
+def write_checkpoint(
+    path: str | os.PathLike[str], header: CheckpointHeader | dict[str, Any], tensors: dict[str, torch.Tensor]
+) -> Path:
+    """Write the zip atomically (temp file, then rename); adds ``.zip`` when the name has no suffix.
+
+    ``header`` is a model's :class:`CheckpointHeader`, or any JSON object (the format's own tests).
+    """
     path = Path(path)
     if path.suffix == "":
         path = path.with_suffix(".zip")
     weights = save_tensors({k: v.detach().cpu().contiguous() for k, v in tensors.items()})
     config = {
-        **config,
+        **(header.to_json() if isinstance(header, CheckpointHeader) else header),
         "format_version": FORMAT_VERSION,
         "library_versions": library_versions(),
         "weights_sha256": hashlib.sha256(weights).hexdigest(),
@@ -116,6 +224,12 @@ def read_checkpoint(
     except Exception as exc:
         raise CheckpointError(f"{path}: {WEIGHTS_MEMBER} cannot be parsed: {exc}") from exc
     return config, {k: v.to(device) for k, v in tensors.items()}
+
+
+def read_header(path: str | os.PathLike[str], expected_algorithm: str | None = None) -> CheckpointHeader:
+    """The verified, typed header of a checkpoint (its tensors are checked and dropped)."""
+    config, _ = read_checkpoint(path, expected_algorithm=expected_algorithm)
+    return CheckpointHeader.from_json(config, str(path))
 
 
 def load_state_strict(module: torch.nn.Module, tensors: dict[str, torch.Tensor], source: str) -> None:

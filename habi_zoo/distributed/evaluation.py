@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from habi_zoo.distributed.runtime import connect
+from habi_zoo.common.ray_runtime import connect
 from habi_zoo.evaluation import EvalResult
 
 

@@ -13,11 +13,8 @@ rerun of the sweep skips every job whose ``result.json`` exists.
 
 from __future__ import annotations
 
-import contextlib
-import io
 import json
 import os
-import shutil
 import socket
 import time
 from collections.abc import Callable, Sequence
@@ -26,8 +23,14 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import torch
 
-from habi_zoo.distributed.runtime import connect, job_resources
+from habi_zoo.algos import algorithm_class, load_model
+from habi_zoo.algos.hyperparams import load_hyperparams, parse_overrides
+from habi_zoo.common.ray_runtime import connect, job_resources
+from habi_zoo.evaluation import evaluate, model_scores, paper_scores
+from habi_zoo.runs.folders import final_model, remove_unconfigured_runs, run_dirs
+from habi_zoo.runs.train import TrainRequest, train
 
 
 class JobConfigError(ValueError):
@@ -94,44 +97,36 @@ def _train(
     teacher: str | None,
 ) -> Path:
     """Train (or resume, or reuse) the run of ``algo`` on ``task`` under ``logs``; its final model."""
-    from habi_zoo.cli.train import main as train_main
-    from habi_zoo.cli.train import run_dirs
-
-    final_name = f"{algo}-{task}.zip"
+    remove_unconfigured_runs(logs, algo, task)
     runs = run_dirs(logs, algo, task)
-    for run in runs:
-        if not (run / "config.yaml").is_file():  # killed before the run wrote its settings
-            shutil.rmtree(run)
-    runs = run_dirs(logs, algo, task)
-    if runs and (runs[-1] / final_name).is_file():
-        return runs[-1] / final_name
-    argv = ["--algo", algo, "--env", task, "-f", str(logs), "--no-progress", "--save-freq", str(job.save_freq)]
+    if runs and final_model(runs[-1], algo, task).is_file():
+        return final_model(runs[-1], algo, task)
+    common = {"log_folder": logs, "save_freq": job.save_freq, "progress": False}
     if runs:
-        argv.append("--resume")
+        request = TrainRequest(algo, task, resume=True, **common)  # type: ignore[arg-type]
     else:
-        argv += ["--seed", str(seed), "--profile", job.profile]
-        if n_timesteps:
-            argv += ["-n", str(n_timesteps)]
-        if hp:
-            argv += ["--hp", *hp]
-        if teacher:
-            argv += ["--teacher", teacher]
-    errors = io.StringIO()
-    with contextlib.redirect_stderr(errors):
-        code = train_main(argv)
-    if code != 0:
-        raise JobConfigError(f"habi-zoo train {' '.join(argv)}: {errors.getvalue().strip()}")
-    return run_dirs(logs, algo, task)[-1] / final_name
+        try:
+            overrides = parse_overrides(hp)
+        except ValueError as exc:
+            raise JobConfigError(f"{algo} on {task}: --hp {' '.join(hp)}: {exc}") from None
+        request = TrainRequest(
+            algo,
+            task,
+            n_timesteps=n_timesteps,
+            hyperparameters=overrides,
+            profile=job.profile,
+            seed=seed,
+            teacher=teacher,
+            **common,  # type: ignore[arg-type]
+        )
+    try:
+        return train(request)
+    except (LookupError, ValueError, FileNotFoundError) as exc:  # the job's input, not its worker: not retried
+        raise JobConfigError(f"{algo} on {task}: {exc}") from None
 
 
 def run_job(job: SweepJob, folder: str, threads: int = 1) -> dict[str, Any]:
     """Train the job's chain in ``folder``, evaluate the final model, write and return result.json."""
-    import torch
-
-    from habi_zoo.algos import load_model
-    from habi_zoo.cli.evaluate import model_scores
-    from habi_zoo.evaluation import evaluate, paper_scores
-
     torch.set_num_threads(max(1, threads))
     root = Path(folder)
     root.mkdir(parents=True, exist_ok=True)
@@ -170,10 +165,7 @@ def run_job(job: SweepJob, folder: str, threads: int = 1) -> dict[str, Any]:
 
 
 def _teacher_algo(task: str, profile: str) -> str:
-    from habi_zoo.algos import algorithms
-    from habi_zoo.common.hyperparams import load_hyperparams
-
-    raw = load_hyperparams("hi", task, algorithms()["hi"].config_class, profile)
+    raw = load_hyperparams("hi", task, algorithm_class("hi").config_class, profile)
     return str(raw.get("teacher_algo") or "dql")
 
 

@@ -28,8 +28,8 @@ class SelfAttention(nn.Module):
 def feed_forward(d_model: int, expansion: int = 4) -> nn.Sequential:
     """Linear(d, 4d) -> GELU -> Linear(4d, d).
 
-    Exact (erf) GELU rather than the reference DiT's tanh approximation: on this CPU the tanh
-    form costs 3.3 ms on a (1600, 1024) bf16 tensor against 0.67 ms, a third of a DV decision.
+    Exact (erf) GELU rather than the reference DiT's tanh approximation: on CPUs the tanh form's
+    kernel is several times slower in bf16, a large share of a DV decision (docs/benchmarks.md).
     """
     return nn.Sequential(nn.Linear(d_model, expansion * d_model), nn.GELU(), nn.Linear(expansion * d_model, d_model))
 

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from habi_zoo.data.generate.staging import STAGING_DIRNAME
+from habi_zoo.datagen.staging import STAGING_DIRNAME
 
 
 def run_cli(root: Path, *args: str, timeout: float = 300) -> subprocess.CompletedProcess[str]:

@@ -88,3 +88,37 @@ def test_strict_loading_names_missing_and_misshaped_tensors() -> None:
         load_state_strict(module, {"weight": torch.zeros(2, 3)}, "ckpt")
     with pytest.raises(CheckpointError, match=r"'weight' has shape \(3, 3\), the model expects \(2, 3\)"):
         load_state_strict(module, {"weight": torch.zeros(3, 3), "bias": torch.zeros(2)}, "ckpt")
+
+
+def test_every_bundled_header_reads_typed_and_writes_back_the_same_json() -> None:
+    from habi_zoo.common.checkpoint import ENVELOPE_KEYS, CheckpointHeader, read_header
+    from habi_zoo.resources import resource_path
+
+    zips = sorted(resource_path("zoo").glob("*.zip"))
+    assert zips
+    for path in zips:
+        raw, _ = read_checkpoint(path)
+        header = read_header(path)
+        assert isinstance(header, CheckpointHeader) and header.algo == raw["algorithm"].lower()
+        assert header.to_json() == {k: v for k, v in raw.items() if k not in ENVELOPE_KEYS}, path.name
+
+
+def test_a_header_missing_a_field_names_it() -> None:
+    from habi_zoo.common.checkpoint import CheckpointHeader
+
+    with pytest.raises(CheckpointError, match="missing normalizer, dataset"):
+        CheckpointHeader.from_json(
+            {"algorithm": "DQL", "hyperparameters": {}, "observation_space": {}, "action_space": {}}, "x.zip"
+        )
+    with pytest.raises(CheckpointError, match=r"x\.zip: config\.json is incomplete or invalid"):
+        CheckpointHeader.from_json(
+            {
+                "algorithm": "DQL",
+                "hyperparameters": {},
+                "observation_space": {},
+                "action_space": {},
+                "normalizer": {},
+                "dataset": {"id": "d"},
+            },
+            "x.zip",
+        )

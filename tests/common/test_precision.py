@@ -11,8 +11,8 @@ import pytest
 import torch
 
 from habi_zoo import DQL, DV, HI
-from habi_zoo.common.base_class import OfflineAlgorithm
-from habi_zoo.common.hyperparams import load_hyperparams
+from habi_zoo.algos.base import OfflineAlgorithm
+from habi_zoo.algos.hyperparams import load_hyperparams
 from habi_zoo.common.precision import native_bf16
 from tests.algos.dql.helpers import TINY, dict_dataset
 from tests.algos.dv.test_dv import TINY_DV

@@ -15,10 +15,10 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
+from habi_zoo.algos.base import OfflineAlgorithm
 from habi_zoo.algos.dql.config import INFERENCE_ACTORS, SELECTIONS, DQLConfig
 from habi_zoo.algos.dql.inference import DecisionKernel
 from habi_zoo.algos.dql.policies import DQLPolicy
-from habi_zoo.common.base_class import OfflineAlgorithm
 from habi_zoo.common.ema import ema_update, frozen_weights, hard_update, polyak_update
 from habi_zoo.common.noise import NoiseSource, SharedStream
 from habi_zoo.common.optim import adam

@@ -13,12 +13,13 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from habi_zoo.algos.dql.policies import DQLPolicy, NoiseNet
+from habi_zoo.algos.dql.policies import DQLPolicy
 from habi_zoo.common.noise import NoiseSource
 from habi_zoo.diffusion.schedules import DiscreteSchedule
 from habi_zoo.nn.activations import mish
 from habi_zoo.nn.batch_invariance import pad_rows, padded_batch, rowwise_linear
 from habi_zoo.nn.critics import TwinQ
+from habi_zoo.nn.noise_net import NoiseNet
 
 
 def _linears(mlp: nn.Sequential) -> list[nn.Linear]:

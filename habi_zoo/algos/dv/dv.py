@@ -17,10 +17,9 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from habi_zoo.algos.dql.policies import NoiseNet
+from habi_zoo.algos.base import OfflineAlgorithm
 from habi_zoo.algos.dv.config import DVConfig
 from habi_zoo.algos.dv.returns import returns_to_go, shaped_rewards
-from habi_zoo.common.base_class import OfflineAlgorithm
 from habi_zoo.common.ema import ema_update, frozen_copy, hard_update, polyak_update
 from habi_zoo.common.noise import NoiseSource, SharedStream
 from habi_zoo.common.optim import adam, adamw
@@ -31,6 +30,7 @@ from habi_zoo.diffusion.solvers import continuous_epsilon_loss, ddim_sample
 from habi_zoo.nn.batch_invariance import pad_rows
 from habi_zoo.nn.critics import HorizonCritic, StateValue
 from habi_zoo.nn.dit import DiT1d
+from habi_zoo.nn.noise_net import NoiseNet
 
 
 class DVPolicy(nn.Module):

@@ -19,7 +19,10 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
+from habi_zoo.algos import TEACHER_ALGORITHMS, load_model
+from habi_zoo.algos.base import OfflineAlgorithm
 from habi_zoo.algos.hi.config import HIConfig
+from habi_zoo.algos.hi.decider import PRECISIONS, HabitDecider, Scaling
 from habi_zoo.algos.hi.inference import HabitKernel
 from habi_zoo.algos.hi.labeling import (
     LabelingJob,
@@ -31,42 +34,19 @@ from habi_zoo.algos.hi.labeling import (
     select_states,
     teacher_fingerprint,
 )
-from habi_zoo.algos.hi.onnx_kernel import STATIC_MAX_BATCH, OnnxHabit
+from habi_zoo.algos.hi.onnx_kernel import OnnxHabit
 from habi_zoo.algos.hi.policies import HIPolicy
-from habi_zoo.common.base_class import OfflineAlgorithm
+from habi_zoo.algos.hi.sharded_labeling import label_on_ray
 from habi_zoo.common.noise import NoiseSource, NoiseStreams
 from habi_zoo.common.optim import adam
 
-# Float32 decisions run in ONNX Runtime at every batch size (faster than the float32 PyTorch kernel
-# at each one measured, 1-256: benchmarks/hi_kernel_crossover.py). ``batch_precision="bfloat16"``
-# sends batches from this size on to the bfloat16 PyTorch kernel instead, where it overtakes ONNX
-# Runtime (maze2d habit: 1.22 against 1.19 ms at 40, 1.32 against 1.37 ms at 48).
-BFLOAT16_MIN_BATCH = 48
-# Up to this many observations the model's own noise is sliced from a pre-drawn block (one
-# torch.randn call costs 12-20 us inside a decision loop, a slice well under 1 us); larger batches
-# draw theirs with one torch.randn.
-SMALL_BATCH = 8
-NOISE_BLOCK = 256
-BATCH_PRECISIONS = {"float32": torch.float32, "bfloat16": torch.bfloat16}
-
 
 def load_teacher(teacher: Any, device: torch.device | str = "auto") -> Any:
-    """A teacher object as given, or the DQL/DV checkpoint at a path (its algorithm read from the file)."""
+    """A teacher object as given, or the DQL/DV checkpoint at a path or registry name."""
     if isinstance(teacher, Teacher):
         return teacher
     if isinstance(teacher, str | os.PathLike):
-        from habi_zoo.registry import resolve
-
-        path = resolve(teacher)  # a path or a registry name; raises with what to do
-        from habi_zoo.algos.dql import DQL
-        from habi_zoo.algos.dv import DV
-        from habi_zoo.common.checkpoint import read_checkpoint
-
-        algorithm = read_checkpoint(path)[0].get("algorithm")
-        classes = {"DQL": DQL, "DV": DV}
-        if algorithm not in classes:
-            raise ValueError(f"{path} holds a {algorithm!r} model; a teacher must be DQL or DV")
-        return classes[algorithm].load(path, device=device)
+        return load_model(teacher, algorithms_allowed=TEACHER_ALGORITHMS, device=device)
     raise TypeError(
         f"teacher must implement propose(obs_batch, n) or be a checkpoint path, got {type(teacher).__name__}"
     )
@@ -82,6 +62,7 @@ class HI(OfflineAlgorithm):
 
     algorithm_name: ClassVar[str] = "HI"
     config_class = HIConfig
+    learns_from_teacher: ClassVar[bool] = True
     policy_aliases: ClassVar[dict[str, type[nn.Module]]] = {"MlpPolicy": HIPolicy}
     config: HIConfig
     policy: HIPolicy
@@ -96,8 +77,10 @@ class HI(OfflineAlgorithm):
         label_cache: str | os.PathLike[str] | bool | None = True,
         **kwargs: Any,
     ) -> None:
-        self.teacher = load_teacher(teacher) if teacher is not None else None
-        self.teacher_source = str(teacher) if isinstance(teacher, str | os.PathLike) else None
+        self.teacher: Any = None
+        self.teacher_source: str | None = None
+        if teacher is not None:
+            self.set_teacher(teacher)
         self.labels: Labels | None = None
         self.label_cache = default_cache_dir() if label_cache is True else (Path(label_cache) if label_cache else None)
         super().__init__(policy, dataset, **kwargs)
@@ -114,6 +97,12 @@ class HI(OfflineAlgorithm):
         ):
             raise ValueError(f"the teacher sees {self.teacher.obs_dim}-d observations, the dataset has {self.obs_dim}")
 
+    def set_teacher(self, teacher: Any) -> None:
+        """Attach a teacher (an object with ``propose``, or a DQL/DV checkpoint path or registry name),
+        e.g. to a habit loaded from a checkpoint before it trains on."""
+        self.teacher = load_teacher(teacher)
+        self.teacher_source = str(teacher) if isinstance(teacher, str | os.PathLike) else None
+
     def _build(self) -> None:
         cfg = self.config
         self.policy = HIPolicy(
@@ -126,13 +115,11 @@ class HI(OfflineAlgorithm):
         self.critic_optimizer = adam(nets.critic.parameters(), lr=cfg.critic_learning_rate)
         self.beta_optimizer = adam([nets.log_beta], lr=cfg.beta_learning_rate)
         self.n_candidates = cfg.n_candidates
-        self._kernel: HabitKernel | None = None
-        self._kernel_key: tuple[int, str] = (-1, "")
         self._batch_precision = "float32"
-        self._onnx: OnnxHabit | None = None
-        self._onnx_key: tuple[int, bool] = (-1, True)
-        self._noise_block = np.empty((0, 0, 0), np.float32)
-        self._noise_used = 0
+        self.decider = HabitDecider(
+            self.policy, self._generator, self.obs_dim, cfg.latent_dim, self._scaling(), self._to_action_units
+        )
+        self.decider.watch([self.optimizer, self.critic_optimizer, self.beta_optimizer])
         self._train: dict[str, torch.Tensor] | None = None
 
     # ---- stage 1 ----------------------------------------------------------------------------
@@ -169,11 +156,9 @@ class HI(OfflineAlgorithm):
         """
         job = self.labeling_job()
         if workers is not None or address is not None:
-            from habi_zoo.distributed.labeling import distributed_label
-
             if self.teacher_source is None:
                 raise ValueError("labeling on Ray needs the teacher as a checkpoint path or registry name")
-            distributed_label(job, self.teacher_source, workers, address)
+            label_on_ray(job, self.teacher_source, workers, address)
         folder = job.folder
         settings = getattr(self.teacher, "_sampler_settings", None)
         self.teacher_rule = {
@@ -182,7 +167,7 @@ class HI(OfflineAlgorithm):
             "best": "argmax of the teacher's values",
         }
         self.labels = label_states(
-            self.teacher,  # type: ignore[arg-type]
+            self.teacher,
             job.states,
             job.state_index,
             job.n_candidates,
@@ -280,25 +265,10 @@ class HI(OfflineAlgorithm):
 
     # ---- inference --------------------------------------------------------------------------
 
-    def _latents(self, batch: int, deterministic: bool, noise: NoiseStreams | None) -> np.ndarray:
-        """The prior's noise of a ``predict`` call, (B, N, latent) float32, from the source that
-        :meth:`OfflineAlgorithm.predict` documents. The model's own generator serves up to
-        SMALL_BATCH observations from a block drawn NOISE_BLOCK decisions at a time."""
-        shape = (self.n_candidates, self.config.latent_dim)
-        if noise is not None or deterministic or batch > SMALL_BATCH:
-            return self._noise_source(batch, deterministic, noise).randn(*shape).numpy()
-        if self._noise_block.shape[1:] != shape or self._noise_used + batch > self._noise_block.shape[0]:
-            rest = self._noise_block[self._noise_used :] if self._noise_block.shape[1:] == shape else None
-            fresh = torch.randn((NOISE_BLOCK, *shape), generator=self._generator).numpy()
-            self._noise_block, self._noise_used = (fresh if rest is None else np.concatenate([rest, fresh])), 0
-        block = self._noise_block[self._noise_used : self._noise_used + batch]
-        self._noise_used += batch
-        return block
-
     def set_random_seed(self, seed: int | None = None) -> None:
         super().set_random_seed(seed)
-        if seed is not None and hasattr(self, "_noise_block"):
-            self._noise_block = np.empty((0, 0, 0), np.float32)
+        if seed is not None and hasattr(self, "decider"):
+            self.decider.drop_noise_block()
 
     @property
     def batch_precision(self) -> str:
@@ -310,70 +280,43 @@ class HI(OfflineAlgorithm):
 
     @batch_precision.setter
     def batch_precision(self, value: str) -> None:
-        if value not in BATCH_PRECISIONS:
-            raise ValueError(f"batch_precision must be one of {', '.join(BATCH_PRECISIONS)}, got {value!r}")
+        if value not in PRECISIONS:
+            raise ValueError(f"batch_precision must be one of {', '.join(PRECISIONS)}, got {value!r}")
         self._batch_precision = value
 
     def kernel(self) -> HabitKernel:
-        """The PyTorch decision kernel of ``batch_precision="bfloat16"``, rebuilt when the weights
-        (after training or loading) or ``batch_precision`` have changed."""
-        key = (self.num_timesteps, self.batch_precision)
-        if self._kernel is None or self._kernel_key != key:
-            self._kernel = HabitKernel(self.policy, BATCH_PRECISIONS[self.batch_precision])
-            self._kernel_key = key
-        return self._kernel
+        """The PyTorch decision kernel in ``batch_precision``, rebuilt when the weights changed."""
+        return self.decider.kernel(self.batch_precision)
 
     def onnx_habit(self) -> OnnxHabit:
         """The float32 ONNX Runtime kernel, re-exported when the weights or ``use_critic`` changed."""
-        key = (self.num_timesteps, self.config.use_critic)
-        if self._onnx is None or self._onnx_key != key:
-            scaling = (self.obs_normalizer.mean, self.obs_normalizer.std, self._act_low, self._act_high)
-            self._onnx = OnnxHabit(self.policy, self.config.use_critic, self.obs_dim, self.config.latent_dim, scaling)
-            self._onnx_key = key
-        return self._onnx
+        return self.decider.onnx(self.config.use_critic)
+
+    def _scaling(self) -> Scaling:
+        return (self.obs_normalizer.mean, self.obs_normalizer.std, self._act_low, self._act_high)
+
+    def set_dataset(self, dataset: Any) -> None:
+        super().set_dataset(dataset)
+        if hasattr(self, "decider"):  # a later dataset: its normalizer goes into the graph
+            self.decider.set_scaling(self._scaling())
 
     def _predict_normalized(self, obs: torch.Tensor, noise: NoiseSource) -> torch.Tensor:
         latents = noise.randn(self.n_candidates, self.config.latent_dim)
         return self.kernel().decide_torch(obs.cpu(), latents, self.config.use_critic)
 
-    def predict(
-        self,
-        observation: Any,
-        state: Any = None,
-        episode_start: Any = None,
-        deterministic: bool = False,
-        *,
-        noise: NoiseStreams | None = None,
-    ) -> tuple[np.ndarray, Any]:
-        """As :meth:`OfflineAlgorithm.predict`: float32 decisions in ONNX Runtime, large batches in
-        bfloat16 PyTorch with ``batch_precision="bfloat16"``."""
-        batch, single = self.adapter.to_batch(observation)
-        latents = self._latents(batch.shape[0], deterministic, noise)
-        if self._batch_precision == "float32" or batch.shape[0] < BFLOAT16_MIN_BATCH:
-            # normalization, unscaling and clipping happen inside the graph
-            actions = self.onnx_habit()(batch, latents)
-        else:
-            normalized = torch.from_numpy((batch - self.obs_normalizer.mean) / self.obs_normalizer.std)
-            with torch.inference_mode():
-                scaled = self.kernel().decide_torch(normalized, torch.from_numpy(latents), self.config.use_critic)
-            actions = self.unscale_action(scaled.numpy())
-            np.clip(actions, self._act_low, self._act_high, out=actions)
-        if len(self.action_space.shape) > 1:
-            actions = actions.reshape(-1, *self.action_space.shape)
-        return (actions[0] if single else actions), state
+    def _decide(self, batch: np.ndarray, deterministic: bool, noise: NoiseStreams | None) -> np.ndarray:
+        """As :meth:`OfflineAlgorithm._decide`, through the :class:`HabitDecider`: float32 in ONNX
+        Runtime, large batches in bfloat16 PyTorch with ``batch_precision="bfloat16"``; without
+        streams or ``deterministic``, small batches slice the model generator's pre-drawn noise."""
+        rows = batch.shape[0]
+        source = None if noise is None and not deterministic else self._noise_source(rows, deterministic, noise)
+        latents = self.decider.latents(rows, self.n_candidates, source)
+        return self.decider.decide(batch, latents, self.config.use_critic, self.batch_precision)
 
     def warm_up(self, max_batch: int = 1) -> None:
         """Export the ONNX graphs of batches of 1 to ``max_batch`` observations (and build the
-        bfloat16 kernel if chosen) now, not on the first decisions (about 0.1 s per graph)."""
-        sizes = [*range(1, min(max_batch, STATIC_MAX_BATCH) + 1)]
-        if max_batch > STATIC_MAX_BATCH:
-            sizes.append(max_batch)  # the graph with a dynamic batch axis
-        for size in sizes:
-            if self._batch_precision == "float32" or size < BFLOAT16_MIN_BATCH:
-                zeros = np.zeros((size, self.obs_dim), np.float32)
-                self.onnx_habit()(zeros, np.zeros((size, self.n_candidates, self.config.latent_dim), np.float32))
-        if self._batch_precision != "float32":
-            self.kernel()
+        bfloat16 kernel if chosen) now, not on the first decisions."""
+        self.decider.warm_up(max_batch, self.n_candidates, self.config.use_critic, self.batch_precision)
 
     def sample_actions(self, obs_batch: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
         """The habit's action distribution, shaped like a teacher's ``propose``: flat observations
@@ -392,5 +335,5 @@ class HI(OfflineAlgorithm):
     def _extra_checkpoint_fields(self) -> dict[str, Any]:
         return {"teacher_rule": self.teacher_rule}
 
-    def _restore_extra_fields(self, config: dict[str, Any]) -> None:
-        self.teacher_rule = config.get("teacher_rule")
+    def _restore_extra_fields(self, extra: dict[str, Any]) -> None:
+        self.teacher_rule = extra.get("teacher_rule")

@@ -32,10 +32,9 @@ def _t(x: torch.Tensor) -> torch.Tensor:
 class HabitKernel:
     """A snapshot of an HIPolicy's weights that decides with lean PyTorch ops.
 
-    ``dtype=torch.bfloat16`` keeps the weights and activations in bfloat16: on CPUs with AMX a
-    batch of 100 decides in 2.0 ms instead of 3.1 ms in float32 (2.6 ms in ONNX Runtime) here,
-    but the critic's argmax then picks a different candidate for about 10% of states (near-ties),
-    so it is opt-in.
+    ``dtype=torch.bfloat16`` keeps the weights and activations in bfloat16: on CPUs with AMX large
+    batches decide faster than in float32, but the critic's argmax then picks a different
+    candidate for about 10% of states (near-ties), so it is opt-in.
     """
 
     def __init__(self, policy: HIPolicy, dtype: torch.dtype = torch.float32) -> None:

@@ -1,8 +1,7 @@
 """HI's float32 decision kernel: the decision graph exported to ONNX Runtime.
 
-Measured on this CPU (latent 256, N=5, one thread, benchmarks/hi_kernel_crossover.py): one
-observation in 0.08 ms against 0.18 ms for lean PyTorch ops (:mod:`habi_zoo.algos.hi.inference`),
-a batch of 100 in 2.7 ms against 3.1 ms, and faster at every batch size in between, once Mish and
+It decides faster than the lean PyTorch ops of :mod:`habi_zoo.algos.hi.inference` at every
+float32 batch size measured (benchmarks/hi_kernel_crossover.py, docs/benchmarks.md), once Mish and
 Softplus are exported in forms that use ONNX Runtime's vectorized kernels. The graph is traced
 from the training modules themselves, as :func:`~habi_zoo.algos.hi.inference.reference_decide`
 uses them, so it computes what the PyTorch model does (a test keeps them equal to 1e-5). It is
@@ -68,7 +67,7 @@ class _DecisionGraph(nn.Module):
     :func:`reference_decide` itself, which works on the N samples flattened to (B * N, latent), so
     ONNX Runtime fuses every MatMul + Add into one Gemm. The observation normalization is folded
     into the prior's first layer and the action unscaling is one multiply-add: four graph nodes
-    fewer, about 5 us per decision (outputs within 1e-6).
+    fewer (outputs within 1e-6).
     ``policy`` must be a copy: its first prior layer is rewritten.
     """
 
@@ -99,9 +98,9 @@ class _DecisionGraph(nn.Module):
 
 
 # Up to this many observations a graph has static shapes, one per (B, N): ONNX Runtime then folds
-# every shape computation away, about 8 us per call less than a graph with a dynamic batch axis for
-# one observation. Larger batches share one graph per N (the difference is then within the
-# noise: 0.322 ms static against 0.326 ms dynamic at 10), so a new batch size costs no export.
+# every shape computation away, which matters for one observation. Larger batches share one graph
+# per N (static shapes no longer measurably help there), so a new batch size costs no export.
+# Measurements: benchmarks/hi_kernel_crossover.py, docs/benchmarks.md.
 STATIC_MAX_BATCH = 8
 # Bound arrays kept for this many batch sizes above STATIC_MAX_BATCH (each holds its batch's inputs:
 # about 5 KB per observation at N=5, latent 256).
@@ -162,8 +161,8 @@ class OnnxHabit:
         return graph
 
     def __call__(self, obs: np.ndarray, noise: np.ndarray) -> np.ndarray:
-        # Inputs and output bound once per shape to preallocated arrays: copying into them costs
-        # about 5 us less per decision than binding fresh arrays, and 8 us less than session.run.
+        # Inputs and output bound once per shape to preallocated arrays: copying into them is
+        # cheaper per decision than binding fresh arrays or calling session.run.
         batch, n = obs.shape[0], noise.shape[1]
         graph = self._bound.get((batch, n)) or self._bind(batch, n)
         graph.obs[...] = obs

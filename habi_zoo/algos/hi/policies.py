@@ -12,9 +12,9 @@ class Gaussian(nn.Module):
     """x (B, in_dim) -> (mu, sigma) (B, latent): a Mish MLP in -> h -> h -> 2 latent, sigma = softplus + min.
 
     The Habi release uses two separate MLPs for mu and sigma; one shared trunk halves the prior's
-    weights (1.1 MB at 256 wide), which keeps a whole decision's weights within this CPU's 2 MB L2
-    cache: with separate MLPs the NumPy decision took about 170 us, its GEMMs 2-4x slower than in
-    isolation (benchmarks/hi_speed.py, docs/benchmarks.md).
+    weights (1.1 MB at 256 wide), which keeps a whole decision's weights within a 2 MB L2 cache:
+    with separate MLPs the decision's GEMMs ran several times slower than in isolation
+    (benchmarks/hi_speed.py, docs/benchmarks.md).
     """
 
     def __init__(self, in_dim: int, hidden: int, latent: int, sigma_min: float) -> None:

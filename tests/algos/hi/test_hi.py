@@ -108,7 +108,9 @@ def test_numpy_kernel_equals_the_torch_model() -> None:
         as_dict = {"observation": many[:size, :3], "desired_goal": many[:size, 3:]}
         actions, _ = habit.predict(as_dict, deterministic=True)
         normalized = torch.from_numpy(habit.obs_normalizer.normalize(many[:size]).astype(np.float32))
-        noise_used = torch.from_numpy(habit._latents(size, deterministic=True, noise=None))
+        noise_used = torch.from_numpy(
+            habit.decider.latents(size, habit.n_candidates, habit._noise_source(size, True, None))
+        )
         with torch.inference_mode():
             scaled = reference_decide(habit.policy, normalized, noise_used, True).numpy()
         np.testing.assert_allclose(actions, habit.unscale_action(scaled), atol=1e-5)
@@ -116,6 +118,24 @@ def test_numpy_kernel_equals_the_torch_model() -> None:
         habit.predict({"observation": many[:size, :3], "desired_goal": many[:size, 3:]})
     assert len(habit.onnx_habit()._dynamic) == 1
     assert sum(batch > STATIC_MAX_BATCH for batch, _ in habit.onnx_habit()._bound) == DYNAMIC_BINDINGS
+
+
+def test_new_weights_reach_the_kernels_without_a_step_change() -> None:
+    habit = HI("MlpPolicy", dict_dataset(), seed=0, **TINY_HI)
+    other = HI("MlpPolicy", dict_dataset(), seed=1, **TINY_HI)
+    obs = {"observation": np.zeros((3, 3), np.float32), "desired_goal": np.ones((3, 2), np.float32)}
+    habit.batch_precision = "bfloat16"
+    habit.predict(obs, deterministic=True)  # the ONNX graph of 3 rows, as weights of seed 0
+    habit.kernel()
+    assert habit.num_timesteps == other.num_timesteps == 0
+    habit.policy.load_state_dict(other.policy.state_dict())
+    fresh = HI("MlpPolicy", dict_dataset(), seed=0, **TINY_HI)  # same noise as habit, never predicted
+    fresh.policy.load_state_dict(other.policy.state_dict())
+    np.testing.assert_allclose(
+        habit.predict(obs, deterministic=True)[0], fresh.predict(obs, deterministic=True)[0], atol=1e-6
+    )
+    expected = HabitKernel(other.policy, torch.bfloat16).decide_torch(torch.zeros(2, 5), torch.ones(2, 4, 16), True)
+    assert torch.equal(habit.kernel().decide_torch(torch.zeros(2, 5), torch.ones(2, 4, 16), True), expected)
 
 
 def test_exported_activations_equal_torchs_without_overflow() -> None:

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 from gymnasium import spaces
 
-from habi_zoo.common.policies import ObservationAdapter
+from habi_zoo.algos.observations import ObservationAdapter
 
 BOX = spaces.Box(-np.inf, np.inf, (3,))
 DICT = spaces.Dict(

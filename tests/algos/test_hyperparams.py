@@ -3,7 +3,7 @@ from pathlib import Path
 import pytest
 
 from habi_zoo.algos.dql import DQLConfig
-from habi_zoo.common.hyperparams import load_hyperparams, split_zoo_keys, tasks_missing
+from habi_zoo.algos.hyperparams import load_hyperparams, split_zoo_keys, tasks_missing
 from habi_zoo.data.tasks import UnknownTaskError
 
 

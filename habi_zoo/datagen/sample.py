@@ -14,8 +14,8 @@ from typing import Any
 import gymnasium as gym
 import minari
 
-from habi_zoo.data.generate.staging import StagedDataset
 from habi_zoo.data.tasks import TASK_METADATA_KEY, TASKS, get_task
+from habi_zoo.datagen.staging import StagedDataset
 from habi_zoo.envs.make_env import make_env
 
 SAMPLE_NAMESPACE = "habi-zoo-sample"
@@ -78,7 +78,7 @@ def collect_sample_dataset(
                 ref_max_score=refs.published_max,
                 algorithm_name="uniform random actions" if policy is None else "user policy",
                 author="habi-zoo",
-                code_permalink="habi_zoo/data/generate/sample.py in the habi-zoo repository",
+                code_permalink="habi_zoo/datagen/sample.py in the habi-zoo repository",
                 description=f"Small sample collected by habi-zoo in the real {task.eval_env_id} env for task "
                 f"{task.name}; a test fixture with the true observation structure, not a benchmark dataset.",
             )

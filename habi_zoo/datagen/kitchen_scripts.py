@@ -22,7 +22,7 @@ import mujoco
 import numpy as np
 from gymnasium_robotics.envs.franka_kitchen.kitchen_env import OBS_ELEMENT_GOALS
 
-from habi_zoo.data.generate.kitchen_controller import FINGER_OPEN, CartesianController, rotation_about, rotation_error
+from habi_zoo.datagen.kitchen_controller import FINGER_OPEN, CartesianController, rotation_about, rotation_error
 
 TASKS: tuple[str, ...] = (
     "microwave",

@@ -1,8 +1,8 @@
 """Scripted demonstrator for gymnasium-robotics' FrankaKitchen-v1.
 
 :class:`KitchenDemonstrator` does a list of sub-tasks in the given order: for each it builds the
-task's waypoint script (:mod:`habi_zoo.data.generate.kitchen_scripts`) from the true simulator
-state, tracks it with :class:`~habi_zoo.data.generate.kitchen_controller.CartesianController`,
+task's waypoint script (:mod:`habi_zoo.datagen.kitchen_scripts`) from the true simulator
+state, tracks it with :class:`~habi_zoo.datagen.kitchen_controller.CartesianController`,
 adds i.i.d. Gaussian action noise, and moves on when the env registers the task (or retries the
 script when it ends or aborts without the env having registered it).
 
@@ -22,8 +22,8 @@ import gymnasium as gym
 import numpy as np
 from gymnasium_robotics.envs.franka_kitchen.kitchen_env import BONUS_THRESH, OBS_ELEMENT_GOALS, OBS_ELEMENT_INDICES
 
-from habi_zoo.data.generate.kitchen_controller import ACTION_DIM, CartesianController, ControllerGains
-from habi_zoo.data.generate.kitchen_scripts import (
+from habi_zoo.datagen.kitchen_controller import ACTION_DIM, CartesianController, ControllerGains
+from habi_zoo.datagen.kitchen_scripts import (
     TASKS,
     Pose,
     Scene,
@@ -67,7 +67,7 @@ class DemoSettings:
     def to_dict(self) -> dict[str, Any]:
         """The settings as a JSON-able dict."""
         return {
-            "demonstrator": "habi_zoo.data.generate.kitchen_demonstrator.KitchenDemonstrator",
+            "demonstrator": "habi_zoo.datagen.kitchen_demonstrator.KitchenDemonstrator",
             "noise_std": self.noise_std,
             "max_retries": self.max_retries,
             "variety": self.variety.to_dict(),

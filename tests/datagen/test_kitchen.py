@@ -10,15 +10,15 @@ import minari
 import numpy as np
 import pytest
 
-from habi_zoo.data.generate.kitchen import (
+from habi_zoo.data.minari_io import is_local
+from habi_zoo.data.tasks import get_task
+from habi_zoo.datagen.kitchen import (
     KitchenRecipe,
     demonstrate_episode,
     generate_kitchen,
     sample_plan,
     work_folder,
 )
-from habi_zoo.data.minari_io import is_local
-from habi_zoo.data.tasks import get_task
 
 TARGETS = {
     "complete": ["microwave", "kettle", "light switch", "slide cabinet"],

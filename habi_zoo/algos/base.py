@@ -30,11 +30,18 @@ from stable_baselines3.common.callbacks import (
 from stable_baselines3.common.type_aliases import MaybeCallback
 from torch import nn
 
-from habi_zoo.common.checkpoint import CheckpointError, load_state_strict, read_checkpoint, write_checkpoint
+from habi_zoo.algos.observations import ObservationAdapter
+from habi_zoo.common.checkpoint import (
+    CheckpointError,
+    CheckpointHeader,
+    DatasetRecord,
+    load_state_strict,
+    read_checkpoint,
+    write_checkpoint,
+)
 from habi_zoo.common.config import AlgoConfig
 from habi_zoo.common.noise import FixedStream, NoiseSource, NoiseStreams, SharedStream
 from habi_zoo.common.normalization import GaussianNormalizer
-from habi_zoo.common.policies import ObservationAdapter
 from habi_zoo.common.precision import training_autocast, warn_if_emulated
 from habi_zoo.data.dataset import OfflineDataset, load_dataset
 
@@ -50,7 +57,8 @@ class GradientStepProgressBar(ProgressBarCallback):
 class OfflineAlgorithm(BaseAlgorithm):
     """Base of the offline algorithms.
 
-    :param policy: ``"MlpPolicy"`` (the only alias) or a policy ``nn.Module`` class
+    :param policy: ``"MlpPolicy"``, the Stable-Baselines3 signature's alias: each algorithm has one
+        policy, built from its hyperparameters, and any other name is a ValueError
     :param dataset: a task name (``"maze2d-umaze"``), a Minari dataset id, or an OfflineDataset
     :param env: optional evaluation env, only used by evaluation callbacks
     :param device: ``"auto"``, ``"cpu"`` or ``"cuda"``
@@ -61,6 +69,8 @@ class OfflineAlgorithm(BaseAlgorithm):
     algorithm_name: ClassVar[str]
     config_class: ClassVar[type[AlgoConfig]]
     policy_aliases: ClassVar[dict[str, type[nn.Module]]] = {}  # type: ignore[assignment]
+    learns_from_teacher: ClassVar[bool] = False
+    """True for algorithms trained on a teacher's labels (HI): runs record and reattach the teacher."""
 
     policy: nn.Module  # type: ignore[assignment]
     observation_space: spaces.Space[Any]
@@ -79,6 +89,10 @@ class OfflineAlgorithm(BaseAlgorithm):
         _init_setup_model: bool = True,
         **hyperparams: Any,
     ) -> None:
+        if policy not in self.policy_aliases and policy not in self.policy_aliases.values():
+            raise ValueError(
+                f"{type(self).__name__} has one policy, 'MlpPolicy' (built from its hyperparameters); got {policy!r}"
+            )
         self.config = self.config_class.from_kwargs(hyperparams)
         super().__init__(
             policy=policy,  # type: ignore[arg-type]
@@ -115,7 +129,7 @@ class OfflineAlgorithm(BaseAlgorithm):
 
         ``profile="paper"`` gives the published values, ``"cpu"`` the overrides that fit a 2-core CPU.
         """
-        from habi_zoo.common.hyperparams import load_hyperparams, split_zoo_keys
+        from habi_zoo.algos.hyperparams import load_hyperparams, split_zoo_keys
 
         kwargs, zoo = split_zoo_keys(load_hyperparams(cls.algorithm_name.lower(), task, cls.config_class, profile))
         return kwargs, int(zoo["n_timesteps"])
@@ -306,14 +320,23 @@ class OfflineAlgorithm(BaseAlgorithm):
         - else the model's own generator (``set_random_seed``), one draw for the whole batch.
         """
         batch, single = self.adapter.to_batch(observation)
+        actions = self._decide(batch, deterministic, noise).reshape(-1, *self.action_space.shape)
+        return (actions[0] if single else actions), state
+
+    def _decide(self, batch: np.ndarray, deterministic: bool, noise: NoiseStreams | None) -> np.ndarray:
+        """Flat observations (B, obs_dim) in observation units -> actions (B, act_dim) in action
+        units, clipped. Normalizes, then :meth:`_predict_normalized`; an algorithm with a faster
+        path of its own (HI) overrides this one hook."""
         source = self._noise_source(batch.shape[0], deterministic, noise)
         normalized = (batch - self.obs_normalizer.mean) / self.obs_normalizer.std
         with torch.inference_mode():
             scaled = self._predict_normalized(torch.from_numpy(normalized).to(self.device), source)
-        actions = self.unscale_action(scaled.float().cpu().numpy())
-        np.clip(actions, self._act_low, self._act_high, out=actions)
-        actions = actions.reshape(-1, *self.action_space.shape)
-        return (actions[0] if single else actions), state
+        return self._to_action_units(scaled.float().cpu().numpy())
+
+    def _to_action_units(self, scaled: np.ndarray) -> np.ndarray:
+        """(B, act_dim) in [-1, 1] -> action units, clipped to the action space (in place)."""
+        actions = self.unscale_action(scaled)
+        return np.clip(actions, self._act_low, self._act_high, out=actions)
 
     def _noise_source(self, batch: int, deterministic: bool, noise: NoiseStreams | None) -> NoiseSource:
         """The source of a ``predict`` call's random numbers (see :meth:`predict`)."""
@@ -402,37 +425,34 @@ class OfflineAlgorithm(BaseAlgorithm):
 
     # ---- save / load ------------------------------------------------------------------------
 
-    def _checkpoint_config(self) -> dict[str, Any]:
-        return {
-            "algorithm": self.algorithm_name,
-            "hyperparameters": self.config.to_dict(),
-            "observation_space": serialize_space(self.observation_space),
-            "action_space": serialize_space(self.action_space),
-            "obs_keys": list(self.obs_keys) if self.obs_keys else None,
-            "normalizer": self.obs_normalizer.to_dict(),
-            "sampler": self._sampler_settings(),
-            "dataset": {
-                "id": self.dataset_id,
-                "checksum": self.dataset_checksum,
-                "ref_scores": list(self.dataset_ref_scores) if self.dataset_ref_scores else None,
-            },
-            "task": self.task_name,
-            "teacher_name": self.teacher_name,
-            "seed": self.seed,
-            "num_timesteps": self.num_timesteps,
-            **self._extra_checkpoint_fields(),
-        }
+    def checkpoint_header(self) -> CheckpointHeader:
+        """What :meth:`save` writes beside the weights."""
+        return CheckpointHeader(
+            algorithm=self.algorithm_name,
+            hyperparameters=self.config.to_dict(),
+            observation_space=serialize_space(self.observation_space),
+            action_space=serialize_space(self.action_space),
+            obs_keys=list(self.obs_keys) if self.obs_keys else None,
+            normalizer=self.obs_normalizer.to_dict(),
+            sampler=self._sampler_settings(),
+            dataset=DatasetRecord(self.dataset_id, self.dataset_checksum, self.dataset_ref_scores),
+            task=self.task_name,
+            teacher_name=self.teacher_name,
+            seed=self.seed,
+            num_timesteps=self.num_timesteps,
+            extra=self._extra_checkpoint_fields(),
+        )
 
     def _extra_checkpoint_fields(self) -> dict[str, Any]:
         """An algorithm's own header fields (JSON values), restored by :meth:`_restore_extra_fields`."""
         return {}
 
-    def _restore_extra_fields(self, config: dict[str, Any]) -> None:
+    def _restore_extra_fields(self, extra: dict[str, Any]) -> None:
         """Read back what :meth:`_extra_checkpoint_fields` wrote (absent in older checkpoints)."""
 
     def save(self, path: str | os.PathLike[str], exclude: Any = None, include: Any = None) -> None:  # type: ignore[override]
         """Write the checkpoint zip (``.zip`` is added to a name without suffix)."""
-        write_checkpoint(path, self._checkpoint_config(), self.policy.state_dict())
+        write_checkpoint(path, self.checkpoint_header(), self.policy.state_dict())
 
     def optimizers(self) -> dict[str, torch.optim.Optimizer]:
         """The model's optimizers by attribute name (saved for ``--resume``)."""
@@ -473,37 +493,37 @@ class OfflineAlgorithm(BaseAlgorithm):
 
         path = resolve(path, algo=cls.algorithm_name.lower())
         config, tensors = read_checkpoint(path, device="cpu", expected_algorithm=cls.algorithm_name)
+        header = CheckpointHeader.from_json(config, str(path))
         try:
             model = cls(
                 "MlpPolicy",
                 None,
                 env=env,
                 device=device,
-                seed=config["seed"],
+                seed=header.seed,
                 _init_setup_model=False,
-                **config["hyperparameters"],
+                **header.hyperparameters,
             )
             model._set_spec(
-                deserialize_space(config["observation_space"]),
-                deserialize_space(config["action_space"]),
-                config["obs_keys"],
-                GaussianNormalizer.from_dict(config["normalizer"]),
-                config["dataset"]["id"],
-                config["dataset"]["checksum"],
+                deserialize_space(header.observation_space),
+                deserialize_space(header.action_space),
+                header.obs_keys,
+                GaussianNormalizer.from_dict(header.normalizer),
+                header.dataset.id,
+                header.dataset.checksum,
             )
         except (KeyError, TypeError, ValueError) as exc:
             raise CheckpointError(f"{path}: config.json is incomplete or invalid: {exc}") from exc
-        model.teacher_name = config.get("teacher_name")
-        refs = config["dataset"].get("ref_scores")
-        model.dataset_ref_scores = (float(refs[0]), float(refs[1])) if refs else None
-        model.task_name = config.get("task")
+        model.teacher_name = header.teacher_name
+        model.dataset_ref_scores = header.dataset.ref_scores
+        model.task_name = header.task
         model._setup_model()
-        model._restore_extra_fields(config)
+        model._restore_extra_fields(header.extra)
         load_state_strict(model.policy, tensors, str(path))
         model.policy.to(model.device)
         model.policy.eval()
-        model.num_timesteps = int(config.get("num_timesteps", 0))
-        model._apply_sampler_settings({**config.get("sampler", {}), **sampler_overrides})
+        model.num_timesteps = header.num_timesteps
+        model._apply_sampler_settings({**header.sampler, **sampler_overrides})
         return model
 
 

@@ -43,7 +43,7 @@ class ObservationAdapter:
         else:
             batch, single = self._dict(observation)
         # One float64 sum instead of isfinite().all(): NaN and inf propagate, and float32 values
-        # cannot overflow a float64 sum. Inside a decision loop this saves a few microseconds.
+        # cannot overflow a float64 sum; it is the cheaper check inside a decision loop.
         if not math.isfinite(batch.sum(dtype=np.float64)):
             raise ValueError("observation contains NaN or inf")
         return batch, single
@@ -75,8 +75,8 @@ class ObservationAdapter:
         if values is None:
             values = [get_path(observation, key) for key in self.obs_keys]
         if [np.shape(value) for value in values] == self._leaf_shapes:
-            # one observation, the decision loop's case: one concatenate with the cast (the per-key
-            # checks below cost about 15 us more per decision inside the loop)
+            # one observation, the decision loop's case: one concatenate with the cast, skipping
+            # the per-key checks below, which would dominate a fast habit's decision
             leaves = values if self._flat_leaves else [np.ravel(value) for value in values]
             return np.concatenate(leaves, dtype=np.float32, casting="unsafe")[None], True
         parts, single, batch_size = [], None, None

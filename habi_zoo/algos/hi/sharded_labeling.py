@@ -13,8 +13,9 @@ from typing import Any
 
 import numpy as np
 
+from habi_zoo.algos import TEACHER_ALGORITHMS, load_model
 from habi_zoo.algos.hi.labeling import LabelingJob, cached_chunk, chunk_path, label_chunk, label_chunks, save_chunk
-from habi_zoo.distributed.runtime import connect
+from habi_zoo.common.ray_runtime import connect
 
 
 def _label_shard(
@@ -23,10 +24,8 @@ def _label_shard(
     """Runs in a worker: label these (number, rows) chunks and save each as it is done."""
     import torch
 
-    from habi_zoo.algos.hi.hi import load_teacher
-
     torch.set_num_threads(1)
-    teacher = load_teacher(teacher_source)
+    teacher = load_model(teacher_source, algorithms_allowed=TEACHER_ALGORITHMS)
     folder = Path(job["folder"])
     for number, rows in chunks:
         if cached_chunk(chunk_path(folder, number), rows) is not None:  # done by an earlier attempt
@@ -36,9 +35,7 @@ def _label_shard(
     return len(chunks)
 
 
-def distributed_label(
-    job: LabelingJob, teacher_source: str, workers: int | None = None, address: str | None = None
-) -> int:
+def label_on_ray(job: LabelingJob, teacher_source: str, workers: int | None = None, address: str | None = None) -> int:
     """Label the job's missing chunks on ``workers`` Ray workers (default: the cluster's CPUs).
 
     Needs a cache folder every worker can write (a shared filesystem on a real cluster).

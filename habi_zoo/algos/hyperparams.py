@@ -8,6 +8,8 @@ loader, nothing is evaluated); an unknown key anywhere is an error.
 
 from __future__ import annotations
 
+import json
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -76,3 +78,22 @@ def tasks_missing(algo: str, config_class: type[AlgoConfig], directory: Path | N
     """Tasks of the task table without an entry in ``<algo>.yml``."""
     data = read_hyperparams_file((directory or hyperparams_dir()) / f"{algo}.yml", config_class)
     return [t for t in TASKS if t not in data]
+
+
+def parse_value(text: str) -> Any:
+    """An override's value: JSON (numbers, lists, true/false/null), else the plain string."""
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError:
+        return text
+
+
+def parse_overrides(items: Sequence[str]) -> dict[str, Any]:
+    """``["lr=3e-4", "hidden_size=64"]`` -> ``{"lr": 0.0003, "hidden_size": 64}`` (``--hp``, ``--sampler``)."""
+    out = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise ValueError(f"expected key=value, got {item!r}")
+        out[key] = parse_value(value)
+    return out

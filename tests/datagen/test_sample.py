@@ -4,7 +4,7 @@ import minari
 import pytest
 
 from habi_zoo.data.dataset import load_dataset
-from habi_zoo.data.generate.sample import collect_sample_dataset, sample_dataset_id
+from habi_zoo.datagen.sample import collect_sample_dataset, sample_dataset_id
 from habi_zoo.evaluation import normalized_score
 
 

@@ -5,10 +5,10 @@ import minari
 import numpy as np
 import pytest
 
-from habi_zoo.data.generate.pointmaze import PointMazeRecipe, WaypointController, dfs_path, generate_pointmaze
-from habi_zoo.data.generate.staging import STAGING_DIRNAME, DatasetExistsError
 from habi_zoo.data.minari_io import is_local
 from habi_zoo.data.tasks import POINTMAZE_EVAL_MAPS
+from habi_zoo.datagen.pointmaze import PointMazeRecipe, WaypointController, dfs_path, generate_pointmaze
+from habi_zoo.datagen.staging import STAGING_DIRNAME, DatasetExistsError
 from habi_zoo.envs import make_env
 
 UMAZE = [[1, 1, 1, 1, 1], [1, 0, 0, 0, 1], [1, 1, 1, 0, 1], [1, 0, 0, 0, 1], [1, 1, 1, 1, 1]]

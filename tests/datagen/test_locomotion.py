@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 
 from habi_zoo.cli.datasets import main as datasets_main
-from habi_zoo.data.generate.locomotion import (
+from habi_zoo.data.minari_io import is_local
+from habi_zoo.datagen.locomotion import (
     EXPERTS_ENV_VAR,
     LocomotionRecipe,
     dataset_id_for,
@@ -21,8 +22,7 @@ from habi_zoo.data.generate.locomotion import (
     parse_dataset_name,
     work_root,
 )
-from habi_zoo.data.generate.sac_medium import PROGRESS_FILE, SacDidNotReachTarget
-from habi_zoo.data.minari_io import is_local
+from habi_zoo.datagen.sac_medium import PROGRESS_FILE, SacDidNotReachTarget
 
 # Stop at the first evaluation (step 400): the procedure, not the medium level, is under test.
 TINY = LocomotionRecipe(

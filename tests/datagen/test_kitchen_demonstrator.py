@@ -9,8 +9,8 @@ import gymnasium_robotics
 import numpy as np
 import pytest
 
-from habi_zoo.data.generate.kitchen_controller import CartesianController, rotation_error
-from habi_zoo.data.generate.kitchen_demonstrator import (
+from habi_zoo.datagen.kitchen_controller import CartesianController, rotation_error
+from habi_zoo.datagen.kitchen_demonstrator import (
     TASKS,
     DemoSettings,
     KitchenDemonstrator,
@@ -18,7 +18,7 @@ from habi_zoo.data.generate.kitchen_demonstrator import (
     make_kitchen_env,
     run_episode,
 )
-from habi_zoo.data.generate.kitchen_scripts import ScriptVariety, check_tasks, gripper_frame
+from habi_zoo.datagen.kitchen_scripts import ScriptVariety, check_tasks, gripper_frame
 
 gym.register_envs(gymnasium_robotics)
 

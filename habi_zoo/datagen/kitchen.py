@@ -2,7 +2,7 @@
 
 D4RL's kitchen data are human VR demonstrations and cannot be had offline. These datasets keep
 D4RL's env, target sub-tasks, reward and Minari's observation structure, and replace the humans
-with :class:`~habi_zoo.data.generate.kitchen_demonstrator.KitchenDemonstrator`. The compositions
+with :class:`~habi_zoo.datagen.kitchen_demonstrator.KitchenDemonstrator`. The compositions
 follow D4RL's definitions:
 
 - ``complete``: every episode does the four target tasks in order (only successful episodes are
@@ -32,11 +32,11 @@ import numpy as np
 from minari.data_collector import EpisodeBuffer
 from tqdm.auto import tqdm
 
-from habi_zoo.data.generate.kitchen_demonstrator import DemoSettings, KitchenDemonstrator, criterion_met
-from habi_zoo.data.generate.kitchen_scripts import TASKS as SUBTASKS
-from habi_zoo.data.generate.staging import WORK_DIRNAME, StagedDataset
 from habi_zoo.data.minari_io import datasets_root, is_local
 from habi_zoo.data.tasks import TASK_METADATA_KEY, Task, get_task
+from habi_zoo.datagen.kitchen_demonstrator import DemoSettings, KitchenDemonstrator, criterion_met
+from habi_zoo.datagen.kitchen_scripts import TASKS as SUBTASKS
+from habi_zoo.datagen.staging import WORK_DIRNAME, StagedDataset
 from habi_zoo.envs.make_env import make_env  # also registers the gymnasium-robotics envs
 
 LEVELS = ("complete", "partial", "mixed")
@@ -384,7 +384,7 @@ def generate_kitchen(
             eval_env=eval_env.spec,
             algorithm_name="habi-zoo scripted demonstrator (DLS Cartesian controller, waypoint scripts)",
             author="habi-zoo",
-            code_permalink="habi_zoo/data/generate/kitchen.py in the habi-zoo repository",
+            code_permalink="habi_zoo/datagen/kitchen.py in the habi-zoo repository",
             ref_min_score=0.0,
             ref_max_score=4.0,
             description=(

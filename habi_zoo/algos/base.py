@@ -13,7 +13,7 @@ import sys
 import time
 from abc import abstractmethod
 from pathlib import Path
-from typing import Any, ClassVar, Self
+from typing import Any, ClassVar, Generic, Self, TypeVar, overload
 
 import numpy as np
 import torch
@@ -39,11 +39,34 @@ from habi_zoo.common.checkpoint import (
     read_checkpoint,
     write_checkpoint,
 )
-from habi_zoo.common.config import AlgoConfig
+from habi_zoo.common.config import AlgoConfig, SamplerSettings
 from habi_zoo.common.noise import FixedStream, NoiseSource, NoiseStreams, SharedStream
 from habi_zoo.common.normalization import GaussianNormalizer
 from habi_zoo.common.precision import training_autocast, warn_if_emulated
 from habi_zoo.data.dataset import OfflineDataset, load_dataset
+
+T = TypeVar("T")
+
+
+class SamplerSetting(Generic[T]):
+    """A model attribute that is one field of ``model.sampler`` (e.g. ``model.n_candidates``):
+    reading it reads the field; setting it replaces the frozen settings through their validation."""
+
+    def __set_name__(self, owner: type, name: str) -> None:
+        self.name = name
+
+    @overload
+    def __get__(self, model: None, owner: type) -> SamplerSetting[T]: ...
+    @overload
+    def __get__(self, model: OfflineAlgorithm, owner: type) -> T: ...
+    def __get__(self, model: OfflineAlgorithm | None, owner: type) -> T | SamplerSetting[T]:
+        if model is None:
+            return self
+        value: T = getattr(model.sampler, self.name)
+        return value
+
+    def __set__(self, model: OfflineAlgorithm, value: T) -> None:
+        model.sampler = model.sampler.replace(**{self.name: value})
 
 
 class GradientStepProgressBar(ProgressBarCallback):
@@ -69,6 +92,8 @@ class OfflineAlgorithm(BaseAlgorithm):
     algorithm_name: ClassVar[str]
     config_class: ClassVar[type[AlgoConfig]]
     policy_aliases: ClassVar[dict[str, type[nn.Module]]] = {}  # type: ignore[assignment]
+    sampler_class: ClassVar[type[SamplerSettings]] = SamplerSettings
+    """The algorithm's inference settings; ``model.sampler`` is an instance."""
     learns_from_teacher: ClassVar[bool] = False
     """True for algorithms trained on a teacher's labels (HI): runs record and reattach the teacher."""
 
@@ -233,6 +258,7 @@ class OfflineAlgorithm(BaseAlgorithm):
         self._generator = torch.Generator(device=self.device)
         self._generator.manual_seed(self._base_seed)
         self._fixed_stream = FixedStream(self._base_seed)
+        self.sampler = self.sampler_class.from_config(self.config)
         self._build()
 
     @property
@@ -262,12 +288,8 @@ class OfflineAlgorithm(BaseAlgorithm):
         number is drawn from ``noise`` (B rows)."""
 
     def _sampler_settings(self) -> dict[str, Any]:
-        """Inference settings saved in the checkpoint (e.g. the number of candidates)."""
-        return {}
-
-    def _sampler_choices(self) -> dict[str, tuple[str, ...]]:
-        """The allowed values of the text-valued inference settings."""
-        return {}
+        """The inference settings (``model.sampler``) as saved in the checkpoint."""
+        return self.sampler.to_dict()
 
     def warm_up(self, max_batch: int = 1) -> None:
         """Build what ``predict`` would build for batches of up to ``max_batch`` observations
@@ -275,27 +297,7 @@ class OfflineAlgorithm(BaseAlgorithm):
         decisions only. A no-op unless overridden."""
 
     def _apply_sampler_settings(self, settings: dict[str, Any]) -> None:
-        known = self._sampler_settings()
-        for key, value in settings.items():
-            if key not in known:
-                raise ValueError(
-                    f"{self.algorithm_name} has no inference setting {key!r}; choose from: {', '.join(known) or 'none'}"
-                )
-            current = known[key]
-            if isinstance(current, bool) or not isinstance(current, int | float):
-                valid = isinstance(value, type(current))
-            elif isinstance(current, int):
-                valid = isinstance(value, int) and not isinstance(value, bool) and value >= 1
-            else:
-                valid = isinstance(value, int | float) and not isinstance(value, bool) and value > 0
-            if not valid:
-                raise ValueError(
-                    f"inference setting {key!r} must be like {current!r} (positive numbers), got {value!r}"
-                )
-            choices = self._sampler_choices().get(key)
-            if choices is not None and value not in choices:
-                raise ValueError(f"inference setting {key!r} must be one of {', '.join(choices)}, got {value!r}")
-            setattr(self, key, float(value) if isinstance(current, float) else value)
+        self.sampler = self.sampler.replace(**settings)
 
     # ---- predict ----------------------------------------------------------------------------
 
@@ -426,10 +428,12 @@ class OfflineAlgorithm(BaseAlgorithm):
     # ---- save / load ------------------------------------------------------------------------
 
     def checkpoint_header(self) -> CheckpointHeader:
-        """What :meth:`save` writes beside the weights."""
+        """What :meth:`save` writes beside the weights. The inference settings are saved once, as
+        ``sampler``: the config's fields of the same names (a new model's defaults) are left out."""
+        inference = set(self.sampler.names())
         return CheckpointHeader(
             algorithm=self.algorithm_name,
-            hyperparameters=self.config.to_dict(),
+            hyperparameters={k: v for k, v in self.config.to_dict().items() if k not in inference},
             observation_space=serialize_space(self.observation_space),
             action_space=serialize_space(self.action_space),
             obs_keys=list(self.obs_keys) if self.obs_keys else None,

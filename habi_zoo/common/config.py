@@ -1,4 +1,5 @@
-"""Base of the algorithms' hyperparameter dataclasses: unknown keys are errors, values are JSON."""
+"""Bases of the algorithms' hyperparameters (training) and sampler settings (inference): unknown
+keys are errors, values are JSON."""
 
 from __future__ import annotations
 
@@ -64,6 +65,58 @@ class AlgoConfig:
     def validate(self) -> None:
         """Raise ValueError for values out of range; subclasses extend it."""
         check_precision(self.precision)
+
+    def to_dict(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
+
+
+@dataclasses.dataclass(frozen=True)
+class SamplerSettings:
+    """Inference settings of one algorithm, frozen: a model's ``sampler``, saved once in its
+    checkpoint (``sampler``) and changed only through :meth:`replace`, which validates.
+
+    Subclasses add fields; the algorithm's config holds fields of the same names, the defaults of a
+    new model. ``choices`` lists the allowed values of text fields.
+    """
+
+    algorithm: ClassVar[str] = ""
+    choices: ClassVar[dict[str, tuple[str, ...]]] = {}
+
+    @classmethod
+    def names(cls) -> list[str]:
+        return [f.name for f in dataclasses.fields(cls)]
+
+    @classmethod
+    def from_config(cls, config: AlgoConfig) -> Self:
+        """The settings a new model starts with: the config's fields of the same names."""
+        return cls(**{name: getattr(config, name) for name in cls.names() if hasattr(config, name)})
+
+    def replace(self, **changes: Any) -> Self:
+        """A copy with ``changes``; an unknown key or a value unlike the current one is a ValueError."""
+        names = self.names()
+        coerced = {}
+        for key, value in changes.items():
+            if key not in names:
+                raise ValueError(
+                    f"{self.algorithm} has no inference setting {key!r}; choose from: {', '.join(names) or 'none'}."
+                    + did_you_mean(key, names)
+                )
+            current = getattr(self, key)
+            if isinstance(current, bool) or not isinstance(current, int | float):
+                valid = isinstance(value, type(current))
+            elif isinstance(current, int):
+                valid = isinstance(value, int) and not isinstance(value, bool) and value >= 1
+            else:
+                valid = isinstance(value, int | float) and not isinstance(value, bool) and value > 0
+            if not valid:
+                raise ValueError(
+                    f"inference setting {key!r} must be like {current!r} (positive numbers), got {value!r}"
+                )
+            allowed = self.choices.get(key)
+            if allowed is not None and value not in allowed:
+                raise ValueError(f"inference setting {key!r} must be one of {', '.join(allowed)}, got {value!r}")
+            coerced[key] = float(value) if isinstance(current, float) else value
+        return dataclasses.replace(self, **coerced)
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 from torch import nn
 
@@ -21,3 +23,28 @@ def test_algorithm_names_resolve_in_either_case_and_unknown_ones_list_the_known(
     assert algorithm_class("DQL").algorithm_name == "DQL"
     with pytest.raises(ValueError, match="dql, dv, hi"):
         algorithm_key("ppo")
+
+
+def test_inference_settings_are_saved_once_and_validated(tmp_path: Path) -> None:
+    from habi_zoo.algos.hi import HI
+    from habi_zoo.common.checkpoint import read_header
+    from tests.algos.dql.helpers import dict_dataset
+
+    habit = HI("MlpPolicy", dict_dataset(), seed=0, latent_dim=8, hidden_size=16, n_candidates=5)
+    assert habit.sampler.n_candidates == habit.n_candidates == 5
+    habit.n_candidates = 1
+    habit.save(tmp_path / "habit.zip")
+    header = read_header(tmp_path / "habit.zip")
+    assert header.sampler == {"n_candidates": 1, "batch_precision": "float32"}
+    assert "n_candidates" not in header.hyperparameters  # one value in the file, not two
+    assert HI.load(tmp_path / "habit.zip").n_candidates == 1
+    assert HI.load(tmp_path / "habit.zip", n_candidates=3).n_candidates == 3
+    for key, value, message in [
+        ("n_candidates", 0, "must be like"),
+        ("batch_precision", "fp16", "must be one of float32, bfloat16"),
+    ]:
+        with pytest.raises(ValueError, match=message):
+            setattr(habit, key, value)
+    with pytest.raises(ValueError, match="Did you mean: n_candidates"):
+        HI.load(tmp_path / "habit.zip", n_candidatez=3)
+    assert habit.n_candidates == 1  # a refused change leaves the settings as they were

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import ClassVar
 
-from habi_zoo.common.config import AlgoConfig
+from habi_zoo.common.config import AlgoConfig, SamplerSettings
 
 REWARD_MODES = ("none", "cql_antmaze", "minus_one", "standardize")
 SELECTIONS = ("softmax", "argmax")
@@ -67,3 +67,16 @@ class DQLConfig(AlgoConfig):
                 raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
         if self.temperature <= 0:
             raise ValueError(f"temperature must be > 0, got {self.temperature}")
+
+
+@dataclass(frozen=True)
+class DQLSampler(SamplerSettings):
+    """How a DQL model decides (its config's fields of the same names are a new model's defaults)."""
+
+    algorithm: ClassVar[str] = "DQL"
+    choices: ClassVar[dict[str, tuple[str, ...]]] = {"selection": SELECTIONS, "inference_actor": INFERENCE_ACTORS}
+
+    n_candidates: int
+    selection: str
+    temperature: float
+    inference_actor: str

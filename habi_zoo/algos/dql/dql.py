@@ -15,8 +15,8 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from habi_zoo.algos.base import OfflineAlgorithm
-from habi_zoo.algos.dql.config import INFERENCE_ACTORS, SELECTIONS, DQLConfig
+from habi_zoo.algos.base import OfflineAlgorithm, SamplerSetting
+from habi_zoo.algos.dql.config import DQLConfig, DQLSampler
 from habi_zoo.algos.dql.inference import DecisionKernel
 from habi_zoo.algos.dql.policies import DQLPolicy
 from habi_zoo.common.ema import ema_update, frozen_weights, hard_update, polyak_update
@@ -34,6 +34,12 @@ class DQL(OfflineAlgorithm):
 
     algorithm_name: ClassVar[str] = "DQL"
     config_class = DQLConfig
+    sampler_class = DQLSampler
+    sampler: DQLSampler
+    n_candidates = SamplerSetting[int]()
+    selection = SamplerSetting[str]()
+    temperature = SamplerSetting[float]()
+    inference_actor = SamplerSetting[str]()
     policy_aliases: ClassVar[dict[str, type[nn.Module]]] = {"MlpPolicy": DQLPolicy}
     config: DQLConfig
     policy: DQLPolicy
@@ -46,10 +52,6 @@ class DQL(OfflineAlgorithm):
         self.schedule = DiscreteSchedule.named(cfg.beta_schedule, cfg.n_diffusion_steps).to(self.device)
         self.actor_optimizer = adam(self.policy.actor.parameters(), lr=cfg.learning_rate)
         self.critic_optimizer = adam(self.policy.critic.parameters(), lr=cfg.critic_learning_rate)
-        self.n_candidates = cfg.n_candidates
-        self.selection = cfg.selection
-        self.temperature = cfg.temperature
-        self.inference_actor = cfg.inference_actor
         self._train_tensors: dict[str, torch.Tensor] | None = None
         self._kernel = DecisionKernel(self.policy, self.schedule, self.act_dim)
 
@@ -172,17 +174,6 @@ class DQL(OfflineAlgorithm):
             normalized = self._teacher_batch(obs_batch)
             actions, values = self._candidates(normalized, n, SharedStream(self._generator, normalized.shape[0]))
         return self.unscale_action(actions.cpu().numpy()), values.cpu().numpy()
-
-    def _sampler_settings(self) -> dict[str, Any]:
-        return {
-            "n_candidates": self.n_candidates,
-            "selection": self.selection,
-            "temperature": self.temperature,
-            "inference_actor": self.inference_actor,
-        }
-
-    def _sampler_choices(self) -> dict[str, tuple[str, ...]]:
-        return {"selection": SELECTIONS, "inference_actor": INFERENCE_ACTORS}
 
 
 def _shape_rewards(rewards: np.ndarray, mode: str) -> np.ndarray:

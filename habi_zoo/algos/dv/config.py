@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import ClassVar
 
-from habi_zoo.common.config import AlgoConfig
+from habi_zoo.common.config import AlgoConfig, SamplerSettings
 
 VALUE_MODES = ("horizon_critic", "state_value")
 RETURN_MODES = ("goal_steps", "discounted", "terminal_penalty")
@@ -83,3 +83,13 @@ class DVConfig(AlgoConfig):
             )
         if self.d_model % self.n_heads:
             raise ValueError(f"d_model {self.d_model} must be divisible by n_heads {self.n_heads}")
+
+
+@dataclass(frozen=True)
+class DVSampler(SamplerSettings):
+    """How a DV model plans (its config's fields of the same names are a new model's defaults)."""
+
+    algorithm: ClassVar[str] = "DV"
+
+    n_candidates: int
+    sampling_steps: int

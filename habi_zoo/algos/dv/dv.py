@@ -17,8 +17,8 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from habi_zoo.algos.base import OfflineAlgorithm
-from habi_zoo.algos.dv.config import DVConfig
+from habi_zoo.algos.base import OfflineAlgorithm, SamplerSetting
+from habi_zoo.algos.dv.config import DVConfig, DVSampler
 from habi_zoo.algos.dv.returns import returns_to_go, shaped_rewards
 from habi_zoo.common.ema import ema_update, frozen_copy, hard_update, polyak_update
 from habi_zoo.common.noise import NoiseSource, SharedStream
@@ -55,6 +55,10 @@ class DV(OfflineAlgorithm):
 
     algorithm_name: ClassVar[str] = "DV"
     config_class = DVConfig
+    sampler_class = DVSampler
+    sampler: DVSampler
+    n_candidates = SamplerSetting[int]()
+    sampling_steps = SamplerSetting[int]()
     policy_aliases: ClassVar[dict[str, type[nn.Module]]] = {"MlpPolicy": DVPolicy}
     config: DVConfig
     policy: DVPolicy
@@ -73,8 +77,6 @@ class DV(OfflineAlgorithm):
         mask = torch.zeros(1, cfg.horizon, 1, dtype=torch.bool, device=self.device)
         mask[:, 0] = True
         self._first_token = mask
-        self.n_candidates = cfg.n_candidates
-        self.sampling_steps = cfg.sampling_steps
         self._train: dict[str, Any] | None = None
         self._bf16_planner: DiT1d | None = None
         self._bf16_planner_step = -1
@@ -289,6 +291,3 @@ class DV(OfflineAlgorithm):
             )
         batch = normalized.shape[0]
         return self.unscale_action(actions.view(batch, n, self.act_dim).cpu().numpy()), values.cpu().numpy()
-
-    def _sampler_settings(self) -> dict[str, Any]:
-        return {"n_candidates": self.n_candidates, "sampling_steps": self.sampling_steps}

@@ -5,7 +5,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import ClassVar
 
-from habi_zoo.common.config import AlgoConfig
+from habi_zoo.common.config import AlgoConfig, SamplerSettings
+
+BATCH_PRECISIONS = ("float32", "bfloat16")
 
 
 @dataclass
@@ -61,3 +63,16 @@ class HIConfig(AlgoConfig):
             raise ValueError(f"max_states must be >= 1 or None, got {self.max_states}")
         if self.fixed_beta is not None and self.fixed_beta < 0:
             raise ValueError(f"fixed_beta must be >= 0, got {self.fixed_beta}")
+
+
+@dataclass(frozen=True)
+class HISampler(SamplerSettings):
+    """How an HI model decides. ``batch_precision``: the precision of large batches, "float32"
+    (ONNX Runtime, decides as the PyTorch model does) or "bfloat16" (a PyTorch kernel, faster for
+    large batches on CPUs with AMX; near-tied candidates may be chosen differently)."""
+
+    algorithm: ClassVar[str] = "HI"
+    choices: ClassVar[dict[str, tuple[str, ...]]] = {"batch_precision": BATCH_PRECISIONS}
+
+    n_candidates: int
+    batch_precision: str = "float32"

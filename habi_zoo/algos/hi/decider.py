@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 import torch
 
+from habi_zoo.algos.hi.config import BATCH_PRECISIONS
 from habi_zoo.algos.hi.inference import HabitKernel
 from habi_zoo.algos.hi.onnx_kernel import STATIC_MAX_BATCH, OnnxHabit
 from habi_zoo.algos.hi.policies import HIPolicy
@@ -32,7 +33,7 @@ BFLOAT16_MIN_BATCH = 48
 # far cheaper than a torch.randn call inside a decision loop); larger batches draw theirs at once.
 SMALL_BATCH = 8
 NOISE_BLOCK = 256
-PRECISIONS = {"float32": torch.float32, "bfloat16": torch.bfloat16}
+PRECISIONS = dict(zip(BATCH_PRECISIONS, (torch.float32, torch.bfloat16), strict=True))
 
 Scaling = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 """(obs mean, obs std, action low, action high), each (dim,) float32."""

@@ -20,9 +20,9 @@ import torch.nn.functional as F
 from torch import nn
 
 from habi_zoo.algos import TEACHER_ALGORITHMS, load_model
-from habi_zoo.algos.base import OfflineAlgorithm
-from habi_zoo.algos.hi.config import HIConfig
-from habi_zoo.algos.hi.decider import PRECISIONS, HabitDecider, Scaling
+from habi_zoo.algos.base import OfflineAlgorithm, SamplerSetting
+from habi_zoo.algos.hi.config import HIConfig, HISampler
+from habi_zoo.algos.hi.decider import HabitDecider, Scaling
 from habi_zoo.algos.hi.inference import HabitKernel
 from habi_zoo.algos.hi.labeling import (
     LabelingJob,
@@ -62,6 +62,12 @@ class HI(OfflineAlgorithm):
 
     algorithm_name: ClassVar[str] = "HI"
     config_class = HIConfig
+    sampler_class = HISampler
+    sampler: HISampler
+    n_candidates = SamplerSetting[int]()
+    batch_precision = SamplerSetting[str]()
+    """Precision of batches of BFLOAT16_MIN_BATCH observations or more (:class:`HISampler`);
+    smaller batches always decide in float32."""
     learns_from_teacher: ClassVar[bool] = True
     policy_aliases: ClassVar[dict[str, type[nn.Module]]] = {"MlpPolicy": HIPolicy}
     config: HIConfig
@@ -114,8 +120,6 @@ class HI(OfflineAlgorithm):
         )
         self.critic_optimizer = adam(nets.critic.parameters(), lr=cfg.critic_learning_rate)
         self.beta_optimizer = adam([nets.log_beta], lr=cfg.beta_learning_rate)
-        self.n_candidates = cfg.n_candidates
-        self._batch_precision = "float32"
         self.decider = HabitDecider(
             self.policy, self._generator, self.obs_dim, cfg.latent_dim, self._scaling(), self._to_action_units
         )
@@ -270,20 +274,6 @@ class HI(OfflineAlgorithm):
         if seed is not None and hasattr(self, "decider"):
             self.decider.drop_noise_block()
 
-    @property
-    def batch_precision(self) -> str:
-        """Precision of batches of BFLOAT16_MIN_BATCH observations or more: "float32" (default,
-        ONNX Runtime, decides as the PyTorch model does) or "bfloat16" (a PyTorch kernel, faster
-        for large batches on CPUs with AMX; near-tied candidates may be chosen differently).
-        Smaller batches always decide in float32."""
-        return self._batch_precision
-
-    @batch_precision.setter
-    def batch_precision(self, value: str) -> None:
-        if value not in PRECISIONS:
-            raise ValueError(f"batch_precision must be one of {', '.join(PRECISIONS)}, got {value!r}")
-        self._batch_precision = value
-
     def kernel(self) -> HabitKernel:
         """The PyTorch decision kernel in ``batch_precision``, rebuilt when the weights changed."""
         return self.decider.kernel(self.batch_precision)
@@ -328,9 +318,6 @@ class HI(OfflineAlgorithm):
             z, scaled = self.policy.habitual_actions(normalized, noise)
             values = self.policy.critic(z, scaled) if self.config.use_critic else torch.zeros(z.shape[:2])
         return self.unscale_action(scaled.numpy()), values.numpy()
-
-    def _sampler_settings(self) -> dict[str, Any]:
-        return {"n_candidates": self.n_candidates, "batch_precision": self.batch_precision}
 
     def _extra_checkpoint_fields(self) -> dict[str, Any]:
         return {"teacher_rule": self.teacher_rule}

@@ -2,13 +2,20 @@
 
 from __future__ import annotations
 
+import hashlib
+import time
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from tqdm.auto import tqdm
 
+from habi_zoo.algos.base import OfflineAlgorithm
+from habi_zoo.common.noise import NoiseStreams
 from habi_zoo.data.dataset import OfflineDataset
+from habi_zoo.data.minari_io import open_minari
 from habi_zoo.data.tasks import PaperScoring, get_task
+from habi_zoo.envs import make_env
 
 
 def reference_scores(task_or_dataset: str | OfflineDataset | Any) -> tuple[float, float]:
@@ -18,8 +25,6 @@ def reference_scores(task_or_dataset: str | OfflineDataset | Any) -> tuple[float
         name = task_or_dataset.dataset_id
     else:
         if isinstance(task_or_dataset, str):
-            from habi_zoo.data.minari_io import open_minari
-
             task_or_dataset = open_minari(task_or_dataset)
         meta = task_or_dataset.storage.metadata
         name = task_or_dataset.spec.dataset_id
@@ -150,14 +155,6 @@ def evaluate(
 
     A model without a ``noise`` argument (e.g. a Stable-Baselines3 policy) is called plainly.
     """
-    import hashlib
-    import time
-
-    from tqdm.auto import tqdm
-
-    from habi_zoo.algos.base import OfflineAlgorithm
-    from habi_zoo.common.noise import NoiseStreams
-    from habi_zoo.envs import make_env
 
     if episodes < 1 or n_envs < 1:
         raise ValueError(f"episodes and n_envs must be >= 1, got {episodes} and {n_envs}")

@@ -7,8 +7,20 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-from habi_zoo.registry import Entry, RegistryError, load_registry, registry_path, resolve, save_registry, sha256_file
+from habi_zoo.registry import (
+    Entry,
+    RegistryError,
+    _bundled,
+    hub_cache_dir,
+    load_registry,
+    registry_path,
+    resolve,
+    save_registry,
+    sha256_file,
+)
 
+# huggingface_hub is imported inside the functions that use it: it reads HF_ENDPOINT, HF_TOKEN and
+# HF_HUB_OFFLINE once, when first imported, and a user may set them after importing habi_zoo.
 TAGS = ["offline-rl", "diffusion", "d4rl", "habi", "habi-zoo", "reinforcement-learning"]
 
 
@@ -113,8 +125,6 @@ def download(name: str) -> Path:
 
 def availability(entry: Entry) -> str:
     """Where an entry's file can be had right now, without network access."""
-    from habi_zoo.registry import _bundled, hub_cache_dir
-
     if entry.status == "not_trained":
         return f"not trained: {entry.reason}"
     if entry.bundled_path and _bundled(entry.bundled_path) is not None:

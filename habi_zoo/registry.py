@@ -154,6 +154,8 @@ def _drop_cached(path: Path) -> None:
 
 
 def _from_hub(repo_id: str, filename: str, revision: str | None, expected: str | None) -> Path:
+    # imported at call time: huggingface_hub reads HF_ENDPOINT and HF_HUB_OFFLINE once, when first
+    # imported, and a user may set them after importing habi_zoo
     from huggingface_hub import hf_hub_download, try_to_load_from_cache
 
     cache = hub_cache_dir()

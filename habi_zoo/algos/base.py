@@ -30,6 +30,7 @@ from stable_baselines3.common.callbacks import (
 from stable_baselines3.common.type_aliases import MaybeCallback
 from torch import nn
 
+from habi_zoo.algos.hyperparams import load_hyperparams, split_zoo_keys
 from habi_zoo.algos.observations import ObservationAdapter
 from habi_zoo.common.checkpoint import (
     CheckpointError,
@@ -43,7 +44,10 @@ from habi_zoo.common.config import AlgoConfig, SamplerSettings
 from habi_zoo.common.noise import FixedStream, NoiseSource, NoiseStreams, SharedStream
 from habi_zoo.common.normalization import GaussianNormalizer
 from habi_zoo.common.precision import training_autocast, warn_if_emulated
+from habi_zoo.common.training_state import load_training_state, save_training_state
 from habi_zoo.data.dataset import OfflineDataset, load_dataset
+from habi_zoo.envs import make_env
+from habi_zoo.registry import resolve
 
 T = TypeVar("T")
 
@@ -154,7 +158,6 @@ class OfflineAlgorithm(BaseAlgorithm):
 
         ``profile="paper"`` gives the published values, ``"cpu"`` the overrides that fit a 2-core CPU.
         """
-        from habi_zoo.algos.hyperparams import load_hyperparams, split_zoo_keys
 
         kwargs, zoo = split_zoo_keys(load_hyperparams(cls.algorithm_name.lower(), task, cls.config_class, profile))
         return kwargs, int(zoo["n_timesteps"])
@@ -222,8 +225,6 @@ class OfflineAlgorithm(BaseAlgorithm):
     def get_env(self) -> Any:
         """The (vectorized) env SB3 callbacks see: the one given, else the task's evaluation env."""
         if self.env is None and self.task_name is not None:
-            from habi_zoo.envs import make_env
-
             try:
                 self.env = self._wrap_env(make_env(self.task_name), self.verbose)  # type: ignore[arg-type]
             except (NotImplementedError, ValueError, AssertionError):
@@ -464,7 +465,6 @@ class OfflineAlgorithm(BaseAlgorithm):
 
     def save_training_state(self, path: str | os.PathLike[str]) -> None:
         """Optimizer and RNG states and the step count, next to a checkpoint, for exact resumption."""
-        from habi_zoo.common.training_state import save_training_state
 
         save_training_state(
             Path(path),
@@ -475,7 +475,6 @@ class OfflineAlgorithm(BaseAlgorithm):
 
     def load_training_state(self, path: str | os.PathLike[str]) -> None:
         """Restore :meth:`save_training_state`; the next ``learn(..., reset_num_timesteps=False)`` continues."""
-        from habi_zoo.common.training_state import load_training_state
 
         extra = load_training_state(Path(path), self.optimizers(), self._generator)
         self.num_timesteps, self._n_updates = int(extra["num_timesteps"]), int(extra["n_updates"])
@@ -493,7 +492,6 @@ class OfflineAlgorithm(BaseAlgorithm):
         Registry names resolve to a verified file (bundled, cached or downloaded at the pinned
         revision; :func:`habi_zoo.registry.resolve`). ``sampler_overrides`` change inference settings.
         """
-        from habi_zoo.registry import resolve
 
         path = resolve(path, algo=cls.algorithm_name.lower())
         config, tensors = read_checkpoint(path, device="cpu", expected_algorithm=cls.algorithm_name)

@@ -16,11 +16,14 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
+import matplotlib
 import numpy as np
 import torch
 
+from habi_zoo.algos import load_model
 from habi_zoo.common.checkpoint import CheckpointError
-from habi_zoo.registry import RegistryError
+from habi_zoo.envs import make_env
+from habi_zoo.registry import RegistryError, load_registry
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -57,9 +60,6 @@ def _batch(obs: Any, n: int) -> Any:
 
 
 def measure(name: str, batch: int, budget: float) -> dict[str, Any]:
-    from habi_zoo.algos import load_model
-    from habi_zoo.envs import make_env
-
     model = load_model(name)
     env = make_env(model.task_name)
     obs, _ = env.reset(seed=0)
@@ -84,7 +84,6 @@ def _scores(path: Path | None, names: Sequence[str]) -> dict[str, float]:
         for row in json.loads(path.read_text()):
             if "normalized_score" in row:
                 scores[row["name"]] = float(row["normalized_score"])
-    from habi_zoo.registry import load_registry
 
     for name, entry in load_registry().items():
         if name in names and name not in scores and entry.results and "normalized_score" in entry.results:
@@ -93,10 +92,8 @@ def _scores(path: Path | None, names: Sequence[str]) -> dict[str, float]:
 
 
 def write_outputs(rows: list[dict[str, Any]], scores: dict[str, float], out: Path, threads: int) -> tuple[Path, Path]:
-    import matplotlib
-
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # after choosing the headless backend
 
     out.mkdir(parents=True, exist_ok=True)
     lines = [

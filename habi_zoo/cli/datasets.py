@@ -6,13 +6,20 @@ import argparse
 import json
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
+from habi_zoo.data.dataset import load_dataset
 from habi_zoo.data.minari_io import (
     datasets_root,
     is_local,
     list_local_ids,
 )
 from habi_zoo.data.tasks import TASKS, UnknownTaskError, get_task
+from habi_zoo.datagen.kitchen import KitchenRecipe, generate_kitchen
+from habi_zoo.datagen.locomotion import LocomotionRecipe, generate_locomotion, parse_dataset_name
+from habi_zoo.datagen.pointmaze import PointMazeRecipe, generate_pointmaze
+from habi_zoo.datagen.sample import collect_sample_dataset
+from habi_zoo.datagen.staging import remove_stale_staging
 
 
 def _positive_int(text: str) -> int:
@@ -116,8 +123,6 @@ def _cmd_list() -> int:
 
 
 def _cmd_info(name: str, as_json: bool) -> int:
-    from habi_zoo.data.dataset import load_dataset
-
     summary = load_dataset(name, progress=sys.stderr.isatty()).summary()
     if as_json:
         print(json.dumps(summary, indent=2))
@@ -129,9 +134,6 @@ def _cmd_info(name: str, as_json: bool) -> int:
 
 
 def _cmd_generate(args: argparse.Namespace) -> int:
-    from habi_zoo.datagen.locomotion import parse_dataset_name
-    from habi_zoo.datagen.staging import remove_stale_staging
-
     if parse_dataset_name(args.task) is not None:
         return _cmd_generate_locomotion(args)
     task = get_task(args.task)
@@ -141,7 +143,6 @@ def _cmd_generate(args: argparse.Namespace) -> int:
         reason = task.data_status if not task.regenerable else "its generator is not part of this release yet"
         print(f"error: cannot generate {task.name!r}: {reason}", file=sys.stderr)
         return 2
-    from habi_zoo.datagen.pointmaze import PointMazeRecipe, generate_pointmaze
 
     remove_stale_staging()
     recipe = PointMazeRecipe(ref_episodes=args.ref_episodes)
@@ -153,9 +154,6 @@ def _cmd_generate(args: argparse.Namespace) -> int:
 
 
 def _cmd_generate_kitchen(args: argparse.Namespace) -> int:
-    from habi_zoo.datagen.kitchen import KitchenRecipe, generate_kitchen
-    from habi_zoo.datagen.staging import remove_stale_staging
-
     if args.steps is not None:
         raise ValueError("kitchen datasets are sized in episodes: use --episodes, not --steps")
     level = args.task.removeprefix("kitchen-").removesuffix("-scripted")
@@ -173,11 +171,6 @@ def _cmd_generate_kitchen(args: argparse.Namespace) -> int:
 
 
 def _cmd_generate_locomotion(args: argparse.Namespace) -> int:
-    from pathlib import Path
-
-    from habi_zoo.datagen.locomotion import LocomotionRecipe, generate_locomotion, parse_dataset_name
-    from habi_zoo.datagen.staging import remove_stale_staging
-
     parsed = parse_dataset_name(args.task)
     assert parsed is not None
     overrides = {
@@ -205,8 +198,6 @@ def _cmd_generate_locomotion(args: argparse.Namespace) -> int:
 
 
 def _cmd_sample(args: argparse.Namespace) -> int:
-    from habi_zoo.datagen.sample import collect_sample_dataset
-
     dataset_id = collect_sample_dataset(args.task, args.steps, seed=args.seed, dataset_id=args.dataset_id)
     print(f"wrote {dataset_id} to {datasets_root() / dataset_id}")
     return 0

@@ -8,9 +8,13 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+import imageio.v3 as iio
 import numpy as np
 
+from habi_zoo.algos import load_model
 from habi_zoo.common.checkpoint import CheckpointError
+from habi_zoo.common.noise import NoiseStreams
+from habi_zoo.envs import make_env
 from habi_zoo.registry import RegistryError
 
 VIDEO_SUFFIXES = (".mp4", ".gif")
@@ -41,9 +45,6 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.error(f"--video must end in {' or '.join(VIDEO_SUFFIXES)}, got {args.video.name!r}")
     if args.episodes < 1:
         parser.error("--episodes must be >= 1")
-    from habi_zoo.algos import load_model
-    from habi_zoo.common.noise import NoiseStreams
-    from habi_zoo.envs import make_env
 
     try:
         model = load_model(args.name)
@@ -86,8 +87,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     finally:
         env.close()
     if args.video is not None:
-        import imageio.v3 as iio
-
         args.video.parent.mkdir(parents=True, exist_ok=True)
         if args.video.suffix.lower() == ".gif":
             iio.imwrite(args.video, np.stack(frames), duration=1000 / args.fps, loop=0)

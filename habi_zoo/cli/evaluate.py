@@ -9,11 +9,13 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from habi_zoo.algos import ALGORITHM_NAMES
+from habi_zoo.algos import ALGORITHM_NAMES, load_model
 from habi_zoo.algos.hyperparams import parse_overrides
 from habi_zoo.common.checkpoint import CheckpointError
 from habi_zoo.common.ray_runtime import RayNotInstalledError
 from habi_zoo.data.tasks import UnknownTaskError, get_task
+from habi_zoo.distributed.evaluation import distributed_evaluate
+from habi_zoo.evaluation import EPISODE_NOISE, evaluate, model_scores
 from habi_zoo.registry import RegistryError
 from habi_zoo.runs.folders import newest_finished_model
 
@@ -59,8 +61,6 @@ def evaluate_models(
 ) -> list[dict[str, Any]]:
     """One summary row per model. With ``use_ray`` (a local Ray) or ``ray_address`` the episodes are
     split over Ray workers; each episode is the single process's."""
-    from habi_zoo.algos import load_model
-    from habi_zoo.evaluation import EPISODE_NOISE, evaluate, model_scores
 
     rows = []
     for name in names:
@@ -70,8 +70,6 @@ def evaluate_models(
         if task is None:
             raise ValueError(f"{name}: the checkpoint records no task; it cannot be evaluated by name")
         if use_ray or ray_address:
-            from habi_zoo.distributed.evaluation import distributed_evaluate
-
             result = distributed_evaluate(
                 str(name), task, episodes, seed, deterministic, n_envs, shards, overrides, ray_address
             )

@@ -9,6 +9,7 @@ from habi_zoo.version import __version__
 
 
 def _commands() -> dict[str, Callable[[Sequence[str] | None], int]]:
+    # imported on dispatch: the commands load torch and the envs, and `habi-zoo --help` need not
     from habi_zoo.cli import bench, datasets, enjoy, evaluate, sweep, train, zoo
 
     return {

@@ -12,8 +12,9 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from habi_zoo.algos import ALGORITHM_NAMES
-from habi_zoo.common.ray_runtime import RayNotInstalledError
+from habi_zoo.common.ray_runtime import RayNotInstalledError, require_ray
 from habi_zoo.data.tasks import UnknownTaskError, get_task
+from habi_zoo.distributed.sweep import SweepJob, aggregate, format_sweep_table, parse_seeds, run_sweep
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -47,9 +48,6 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    from habi_zoo.common.ray_runtime import require_ray
-    from habi_zoo.distributed.sweep import SweepJob, format_sweep_table, parse_seeds, run_sweep
-
     parser = build_parser()
     args = parser.parse_args(argv)
     if args.teacher and args.algo != "hi":
@@ -84,7 +82,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (UnknownTaskError, ValueError, RayNotInstalledError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    from habi_zoo.distributed.sweep import aggregate
 
     print(format_sweep_table(aggregate(outcome.results), outcome.failures))
     print(f"written: {root / 'results.md'} and {root / 'results.json'}")

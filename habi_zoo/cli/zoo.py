@@ -10,8 +10,9 @@ from pathlib import Path
 from typing import Any
 
 from habi_zoo.algos import ALGORITHM_NAMES
-from habi_zoo.hub import registry_rows
-from habi_zoo.registry import RegistryError
+from habi_zoo.algos.hyperparams import parse_overrides
+from habi_zoo.hub import download, registry_rows, upload
+from habi_zoo.registry import RegistryError, bundle, record_results
 
 LIST_COLUMNS = ("name", "status", "task", "dataset", "score", "decisions/s", "file")
 
@@ -72,7 +73,6 @@ def download_main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="habi-zoo download", description="Fetch and verify a registered checkpoint.")
     parser.add_argument("name")
     args = parser.parse_args(argv)
-    from habi_zoo.hub import download
 
     try:
         path = download(args.name)
@@ -93,7 +93,6 @@ def upload_main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--file", help="checkpoint to upload (default: the registered one)")
     parser.add_argument("--private", action="store_true")
     args = parser.parse_args(argv)
-    from habi_zoo.hub import upload
 
     try:
         entry = upload(args.name, args.repo_id, file=args.file, private=args.private)
@@ -151,8 +150,6 @@ def bundle_main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--budget", nargs="*", default=[], metavar="KEY=VALUE", help="training budget facts")
     parser.add_argument("--note", help="a sentence stored with the results")
     args = parser.parse_args(argv)
-    from habi_zoo.cli.train import parse_overrides
-    from habi_zoo.registry import bundle, record_results
 
     try:
         results = (

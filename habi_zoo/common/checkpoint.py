@@ -18,9 +18,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import gymnasium
+import numpy
+import stable_baselines3
 import torch
 from safetensors.torch import load as load_tensors
 from safetensors.torch import save as save_tensors
+
+from habi_zoo.version import __version__
 
 FORMAT_VERSION = 1
 SUPPORTED_FORMAT_VERSIONS = (1,)
@@ -135,12 +140,6 @@ class CheckpointHeader:
 
 
 def library_versions() -> dict[str, str]:
-    import gymnasium
-    import numpy
-    import stable_baselines3
-
-    from habi_zoo.version import __version__
-
     return {
         "habi_zoo": __version__,
         "torch": torch.__version__,

@@ -15,7 +15,7 @@ class RayNotInstalledError(ImportError):
 
 def require_ray() -> ModuleType:
     """The ``ray`` module, or a RayNotInstalledError that says how to install it."""
-    try:
+    try:  # Ray is the optional extra habi-zoo[ray]
         import ray
     except ImportError as exc:
         raise RayNotInstalledError(f"this command runs on Ray, which is not installed; {INSTALL_HINT}") from exc

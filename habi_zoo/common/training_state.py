@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 import torch
+from safetensors import safe_open
 from safetensors.torch import load_file, save_file
 
 
@@ -62,7 +63,6 @@ def load_training_state(
     path: Path, optimizers: dict[str, torch.optim.Optimizer], generator: torch.Generator
 ) -> dict[str, Any]:
     """Restore what :func:`save_training_state` wrote; returns its ``extra``."""
-    from safetensors import safe_open
 
     with safe_open(str(path), framework="pt") as f:
         header = json.loads((f.metadata() or {})["header"])

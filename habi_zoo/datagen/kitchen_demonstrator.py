@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import gymnasium as gym
+import gymnasium_robotics
 import numpy as np
 from gymnasium_robotics.envs.franka_kitchen.kitchen_env import BONUS_THRESH, OBS_ELEMENT_GOALS, OBS_ELEMENT_INDICES
 
@@ -265,7 +266,6 @@ def criterion_met(kitchen: Any, task: str) -> bool:
 
 def make_kitchen_env(tasks: Sequence[str], max_episode_steps: int = 280, **kwargs: Any) -> gym.Env:
     """``gym.make("FrankaKitchen-v1", tasks_to_complete=tasks, ...)`` with the robotics envs registered."""
-    import gymnasium_robotics
 
     gym.register_envs(gymnasium_robotics)
     return gym.make(

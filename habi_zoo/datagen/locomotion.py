@@ -27,6 +27,7 @@ import minari
 import numpy as np
 import torch
 from minari.data_collector import EpisodeBuffer
+from sb3_contrib import TQC
 from tqdm.auto import tqdm
 
 from habi_zoo.data.minari_io import datasets_root, is_local, open_minari
@@ -147,7 +148,6 @@ def expert_path(env: str, experts_dir: Path | None) -> Path:
 
 def load_expert(env: str, experts_dir: Path | None) -> tuple[Any, Path]:
     """The TQC expert of ``env`` loaded onto the ``-v5`` spaces, and its file."""
-    from sb3_contrib import TQC
 
     path = expert_path(env, experts_dir)
     probe = gym.make(ENVS[env].env_id)

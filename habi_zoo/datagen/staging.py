@@ -8,6 +8,8 @@ import uuid
 from pathlib import Path
 from types import TracebackType
 
+from minari.namespace import create_namespace, list_local_namespaces
+
 from habi_zoo.data.minari_io import dataset_dir, datasets_root, is_local
 
 STAGING_DIRNAME = ".habi-zoo-staging"
@@ -70,8 +72,6 @@ class StagedDataset:
         return final
 
     def _ensure_namespace_metadata(self) -> None:
-        from minari.namespace import create_namespace, list_local_namespaces
-
         namespace = self.dataset_id.rsplit("/", 1)[0] if "/" in self.dataset_id else None
         if namespace and namespace not in list_local_namespaces():
             create_namespace(namespace)

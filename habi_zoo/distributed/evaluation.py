@@ -9,9 +9,11 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+import torch
 
+from habi_zoo.algos import load_model
 from habi_zoo.common.ray_runtime import connect
-from habi_zoo.evaluation import EvalResult
+from habi_zoo.evaluation import EvalResult, evaluate
 
 
 def episode_blocks(episodes: int, n_shards: int) -> list[tuple[int, int]]:
@@ -32,10 +34,6 @@ def _evaluate_block(
     name: str, overrides: dict[str, Any], task: str, first: int, count: int, n_envs: int, seed: int, deterministic: bool
 ) -> dict[str, Any]:
     """Runs in a worker: load the model by path or registry name, play episodes first..first+count-1."""
-    import torch
-
-    from habi_zoo.algos import load_model
-    from habi_zoo.evaluation import evaluate
 
     torch.set_num_threads(1)
     model = load_model(name, **overrides)

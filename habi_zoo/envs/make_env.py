@@ -9,6 +9,7 @@ from typing import Any
 import gymnasium as gym
 import gymnasium_robotics
 
+from habi_zoo.data.minari_io import open_minari
 from habi_zoo.data.tasks import TASKS, get_task
 
 gym.register_envs(gymnasium_robotics)
@@ -21,8 +22,6 @@ def _env_factory(task_or_id: str, render_mode: str | None, overrides: dict[str, 
         if render_mode is not None:
             kwargs["render_mode"] = render_mode
         return lambda: gym.make(task.eval_env_id, **kwargs)
-
-    from habi_zoo.data.minari_io import open_minari  # a dataset id: use its own eval env spec
 
     dataset = open_minari(task_or_id)
     extra = dict(overrides, **({"render_mode": render_mode} if render_mode else {}))

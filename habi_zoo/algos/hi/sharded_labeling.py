@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import torch
 
 from habi_zoo.algos import TEACHER_ALGORITHMS, load_model
 from habi_zoo.algos.hi.labeling import LabelingJob, cached_chunk, chunk_path, label_chunk, label_chunks, save_chunk
@@ -22,7 +23,6 @@ def _label_shard(
     teacher_source: str, states: np.ndarray, chunks: list[tuple[int, np.ndarray]], job: dict[str, Any]
 ) -> int:
     """Runs in a worker: label these (number, rows) chunks and save each as it is done."""
-    import torch
 
     torch.set_num_threads(1)
     teacher = load_model(teacher_source, algorithms_allowed=TEACHER_ALGORITHMS)

@@ -238,3 +238,41 @@ def _stack(observations: list[Any]) -> Any:
     if isinstance(first, dict):
         return {key: _stack([o[key] for o in observations]) for key in first}
     return np.stack([np.asarray(o) for o in observations])
+
+
+def evaluation_row(model: Any, result: EvalResult, seed: int, n_envs: int, deterministic: bool) -> dict[str, Any]:
+    """One row of ``habi-zoo eval --json``: the summary with the model's normalized scores, the
+    decision rule (algorithm, sampler settings), the noise protocol, and every episode's return
+    and action digest."""
+    return (
+        result.summary(model_scores(model, result.returns))
+        | {"algo": model.algorithm_name, "n_candidates": getattr(model, "n_candidates", None)}
+        | {"sampler": model._sampler_settings(), "seed": seed, "n_envs": n_envs, "deterministic": deterministic}
+        | {"noise": EPISODE_NOISE if deterministic else f"model generator (seeded {seed})"}
+        | {"returns": result.returns, "action_digests": result.action_digests}
+    )
+
+
+REGISTRY_RESULT_KEYS = (
+    "normalized_score",
+    "normalized_score_se",
+    "paper_score",
+    "paper_score_se",
+    "paper_metric",
+    "mean_return",
+    "return_se",
+    "success_rate",
+    "episodes",
+)
+
+
+def registry_results(row: dict[str, Any]) -> dict[str, Any]:
+    """The registry's ``results`` of an evaluation row: its scores rounded, and how it was measured."""
+    out: dict[str, Any] = {
+        k: (round(row[k], 3) if isinstance(row[k], float) else row[k]) for k in REGISTRY_RESULT_KEYS if k in row
+    }
+    out["decisions_per_second"] = round(float(row["decisions_per_second"]), 1)
+    for key in ("seed", "n_envs", "deterministic", "noise", "sampler", "dataset_id"):
+        if key in row:
+            out[key] = row[key]
+    return out

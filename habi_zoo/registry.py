@@ -9,6 +9,7 @@ removed from the cache, so nothing corrupt stays behind.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import os
 from dataclasses import asdict, dataclass, field, fields
@@ -226,12 +227,21 @@ def resolve(name_or_path: str | os.PathLike[str], algo: str | None = None) -> Pa
     )
 
 
+def zoo_folder(registry: Path | None = None) -> Path:
+    """Where :func:`bundle` writes a registry's files: ``zoo/`` beside its ``checkpoints.yaml``."""
+    return (registry or registry_path()).parent / "zoo"
+
+
 def _bundled(relative: str) -> Path | None:
-    try:
-        candidate = resource_path("zoo").parent / relative
-    except FileNotFoundError:
-        return None
-    return candidate if candidate.is_file() else None
+    """A bundled file, beside the registry in use, else in the package's own ``zoo/`` (for a copy
+    of the packaged registry elsewhere)."""
+    roots = [registry_path().parent]
+    with contextlib.suppress(FileNotFoundError):
+        roots.append(resource_path("zoo").parent)
+    for root in roots:
+        if (root / relative).is_file():
+            return root / relative
+    return None
 
 
 def bundle(
@@ -242,7 +252,8 @@ def bundle(
     registry: Path | None = None,
     zoo_dir: Path | None = None,
 ) -> Entry:
-    """Copy a trained checkpoint to ``zoo/<name>.zip`` (or ``zoo_dir``) and record it (sha256, budget, results).
+    """Copy a trained checkpoint to ``zoo/<name>.zip`` beside the registry (or into ``zoo_dir``) and
+    record it (sha256, budget, results).
 
     The checkpoint must hold the entry's algorithm and task; an HI records its teacher's name,
     which becomes the entry's teacher. The copy is atomic, and the registry is written last.
@@ -262,7 +273,7 @@ def bundle(
             f"{source} records no reference scores of its dataset, so its scores could not be normalized "
             "where the dataset is absent; load it and save it again with the dataset on disk"
         )
-    zoo_dir = zoo_dir or resource_path("zoo")
+    zoo_dir = zoo_dir or zoo_folder(registry)
     zoo_dir.mkdir(parents=True, exist_ok=True)
     target = zoo_dir / f"{name}.zip"
     tmp = target.with_suffix(".zip.tmp")

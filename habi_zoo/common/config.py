@@ -114,7 +114,7 @@ class SamplerSettings:
                 )
             allowed = self.choices.get(key)
             if allowed is not None and value not in allowed:
-                raise ValueError(f"inference setting {key!r} must be one of {', '.join(allowed)}, got {value!r}")
+                raise ValueError(f"inference setting {key} must be one of {', '.join(allowed)}, got {value!r}")
             coerced[key] = float(value) if isinstance(current, float) else value
         return dataclasses.replace(self, **coerced)
 

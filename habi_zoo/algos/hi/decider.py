@@ -13,6 +13,7 @@
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Callable, Iterable
 from typing import Any
 
@@ -56,7 +57,7 @@ class HabitDecider:
         self.scaling = scaling
         self._generation = 0
         for module in policy.modules():  # a load into the policy or any part of it
-            module.register_load_state_dict_post_hook(self._weights_changed)
+            module.register_load_state_dict_post_hook(_WeightsChanged(self))
         self.obs_dim, self.latent_dim = obs_dim, latent_dim
         self._kernel: HabitKernel | None = None
         self._kernel_key: tuple[Any, ...] = ()
@@ -70,10 +71,7 @@ class HabitDecider:
     def watch(self, optimizers: Iterable[torch.optim.Optimizer]) -> None:
         """Count the steps of the optimizers that train the policy as weight changes."""
         for optimizer in optimizers:
-            optimizer.register_step_post_hook(self._weights_changed)
-
-    def _weights_changed(self, *_: Any) -> None:
-        self._generation += 1
+            optimizer.register_step_post_hook(_WeightsChanged(self))
 
     def set_scaling(self, scaling: Scaling) -> None:
         """New observation statistics or action bounds (the model's dataset changed)."""
@@ -154,3 +152,23 @@ class HabitDecider:
                 self.onnx(use_critic)(zeros, np.zeros((size, n, self.latent_dim), np.float32))
         if precision != "float32":
             self.kernel(precision)
+
+
+class _WeightsChanged:
+    """A ``load_state_dict`` or optimizer-step hook that tells its decider (held weakly). A copy of
+    the policy or optimizer (the ONNX export deep-copies the policy) gets an inert hook: the copy's
+    weights are not the decider's, and the decider and its model are not copied along."""
+
+    def __init__(self, decider: HabitDecider | None = None) -> None:
+        self._decider = weakref.ref(decider) if decider is not None else None
+
+    def __call__(self, *_: Any) -> None:
+        decider = self._decider() if self._decider is not None else None
+        if decider is not None:
+            decider.invalidate()
+
+    def __deepcopy__(self, memo: dict[int, Any]) -> _WeightsChanged:
+        return _WeightsChanged()
+
+    def __reduce__(self) -> tuple[type, tuple[()]]:
+        return (_WeightsChanged, ())

@@ -1,0 +1,33 @@
+# habi-zoo campaign: the DQL locomotion teachers trained long, then habitized (issue 24).
+#   habi-zoo campaign run campaigns/locomotion.yml --jobs 2     # resumable: kill it, run it again
+#   habi-zoo campaign status campaigns/locomotion.yml
+#   habi-zoo campaign plot campaigns/locomotion.yml --out docs/figures
+# Targets are 80% of the paper's DQL* (Table 1 of the Habi paper, on D4RL's own data); our scores
+# are on the regenerated habi-zoo/<env>/<level>-v0 datasets (docs/datasets.md). Each curve point
+# evaluates the checkpoint under both decision rules; the better one is bundled.
+name: locomotion
+log_folder: logs/campaigns/locomotion
+defaults:
+  algo: dql
+  step_cap: 200000
+  eval_every: 25000
+  eval_episodes: 20
+  final_episodes: 100
+  eval_envs: 10
+  min_steps: 100000
+  plateau_evals: 3
+  rules:
+    ema-argmax: {inference_actor: ema, selection: argmax}
+    online-softmax: {inference_actor: online, selection: softmax}   # the published rule
+  habit: {n_timesteps: 20000}
+runs:
+  # first the two the issue names, to a 200,000-step cap, with their curves
+  - {task: hopper-medium, target: 82, paper: 102.3}
+  - {task: walker2d-medium, target: 72, paper: 90.0}
+  - {task: halfcheetah-medium, target: 42, paper: 52.3}
+  - {task: halfcheetah-medium-replay, target: 38, paper: 47.8}
+  - {task: halfcheetah-medium-expert, target: 77, paper: 96.0}
+  - {task: hopper-medium-replay, target: 82, paper: 102.2}
+  - {task: hopper-medium-expert, target: 89, paper: 111.4}
+  - {task: walker2d-medium-replay, target: 81, paper: 101.2}
+  - {task: walker2d-medium-expert, target: 89, paper: 111.7}

@@ -1,0 +1,467 @@
+"""Campaigns: long runs trained in resumable segments, each ended by an evaluation on the curve.
+
+A campaign is a YAML file (``campaigns/locomotion.yml``): per run an algorithm, a task, a step
+cap, a target score and the evaluation cadence, plus the habit to train from an improved teacher.
+:func:`advance` moves one run as far as its stop rules allow and can be killed and called again
+at any time:
+
+- it continues the run's folder under the campaign's log folder (an exact ``--resume``); without
+  one it starts from the bundled checkpoint (``--trained-agent``, its steps counted on), and
+  without that from scratch;
+- every ``eval_every`` steps it evaluates the checkpoint on ``eval_episodes`` fixed-seed episodes
+  under each of the run's decision rules and appends the points to its curve,
+  ``zoo/curves/<algo>-<task>.csv`` (the ``zoo/`` beside the registry);
+- it stops at the first of: the target score, the step cap, or a plateau (no gain over
+  ``plateau_evals`` evaluations once ``min_steps`` are done);
+- then it evaluates the last checkpoint on ``final_episodes`` episodes with its best rule and
+  bundles it only if it beats the bundled checkpoint by :data:`BUNDLE_MARGIN_SE` standard errors;
+  a new teacher's habit is trained, evaluated and bundled beside it.
+
+A run's outcome is written last, to ``<log folder>/outcomes/<algo>-<task>.json``: a finished run
+is not trained again.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import csv
+import json
+import math
+import multiprocessing
+import os
+import platform
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import torch
+import yaml
+
+from habi_zoo.algos import ALGORITHM_NAMES, load_model
+from habi_zoo.data.tasks import get_task
+from habi_zoo.evaluation import evaluate, evaluation_row, registry_results
+from habi_zoo.registry import RegistryError, bundle, load_registry, resolve, zoo_folder
+from habi_zoo.runs.folders import latest_checkpoint, run_dirs
+from habi_zoo.runs.train import TrainRequest, train
+
+BUNDLE_MARGIN_SE = 2.0
+"""A checkpoint replaces the bundled one only when its score is higher by this many standard errors
+of the difference (both scores' SEs combined)."""
+CURVE_FIELDS = (
+    "step",
+    "rule",
+    "episodes",
+    "normalized_score",
+    "normalized_score_se",
+    "paper_score",
+    "mean_return",
+    "train_seconds",
+    "recorded",
+)
+
+
+@dataclass(frozen=True)
+class CampaignRun:
+    """One run of a campaign (the YAML's ``runs:`` entries over its ``defaults:``)."""
+
+    algo: str
+    task: str
+    step_cap: int
+    target: float | None = None
+    """Normalized score (the dataset's references) that ends the run; None: train to the cap."""
+    paper: float | None = None
+    """The paper's score of this algorithm on the task (D4RL's data), drawn beside the curve."""
+    eval_every: int = 25_000
+    eval_episodes: int = 20
+    final_episodes: int = 100
+    eval_envs: int = 10
+    min_steps: int = 0
+    """The plateau rule applies from this step on."""
+    plateau_evals: int = 3
+    rules: dict[str, dict[str, Any]] = field(default_factory=lambda: {"default": {}})
+    """Named inference settings evaluated at every curve point; the best one is bundled."""
+    hyperparameters: dict[str, Any] = field(default_factory=dict)
+    """Overrides of the CPU profile, for a run started from scratch."""
+    habit: dict[str, Any] | None = None
+    """``{"n_timesteps": ..., "hyperparameters": {...}}``: train HI from a newly bundled teacher."""
+
+    @property
+    def name(self) -> str:
+        return f"{self.algo}-{self.task}"
+
+    def milestones(self, after: int) -> list[int]:
+        """The curve's steps still to reach after step ``after``: multiples of eval_every, and the cap."""
+        points = [*range(self.eval_every, self.step_cap, self.eval_every), self.step_cap]
+        return [p for p in points if p > after]
+
+
+@dataclass(frozen=True)
+class Campaign:
+    name: str
+    runs: tuple[CampaignRun, ...]
+    log_folder: Path
+    curves_dir: Path
+
+
+def load_campaign(
+    path: str | os.PathLike[str], log_folder: Path | None = None, curves_dir: Path | None = None
+) -> Campaign:
+    """Parse and check a campaign file; an unknown key, algorithm or task is a ValueError naming it."""
+    path = Path(path)
+    raw = yaml.safe_load(path.read_text()) or {}
+    unknown = set(raw) - {"name", "defaults", "runs", "log_folder"}
+    if unknown:
+        raise ValueError(f"{path}: unknown top-level keys {sorted(unknown)}; expected name, defaults, runs, log_folder")
+    defaults = raw.get("defaults") or {}
+    allowed = set(CampaignRun.__dataclass_fields__)
+    runs = []
+    for i, entry in enumerate(raw.get("runs") or []):
+        merged = {**defaults, **entry}
+        bad = set(merged) - allowed
+        if bad:
+            raise ValueError(f"{path}: run {i} has unknown keys {sorted(bad)}; expected some of {sorted(allowed)}")
+        run = CampaignRun(**merged)
+        if run.algo not in ALGORITHM_NAMES:
+            raise ValueError(f"{path}: run {i} has algo {run.algo!r}; choose from {', '.join(ALGORITHM_NAMES)}")
+        get_task(run.task)  # raises with the known tasks
+        if run.step_cap < 1 or run.eval_every < 1 or run.plateau_evals < 1:
+            raise ValueError(f"{path}: run {run.name}: step_cap, eval_every and plateau_evals must be >= 1")
+        runs.append(run)
+    if len({r.name for r in runs}) != len(runs):
+        raise ValueError(f"{path}: a campaign trains each algo and task once")
+    name = str(raw.get("name") or path.stem)
+    folder = log_folder or Path(raw.get("log_folder") or Path("logs") / "campaigns" / name)
+    return Campaign(name, tuple(runs), folder, curves_dir or zoo_folder() / "curves")
+
+
+# ---- the curve ---------------------------------------------------------------------------
+
+
+def curve_path(campaign: Campaign, run: CampaignRun) -> Path:
+    return campaign.curves_dir / f"{run.name}.csv"
+
+
+def read_curve(path: Path) -> list[dict[str, Any]]:
+    """The curve's points, oldest first (numbers parsed)."""
+    if not path.is_file():
+        return []
+    with path.open() as f:
+        rows = list(csv.DictReader(f))
+    numeric = {"step": int, "episodes": int}
+    out = []
+    for row in rows:
+        parsed: dict[str, Any] = {}
+        for key, value in row.items():
+            if key in numeric:
+                parsed[key] = numeric[key](value)
+            elif key in ("rule", "recorded"):
+                parsed[key] = value
+            else:
+                parsed[key] = float(value) if value not in ("", None) else None
+        out.append(parsed)
+    return out
+
+
+def append_point(path: Path, point: dict[str, Any]) -> None:
+    """Add one point, rewriting the file atomically so a kill never leaves half a line."""
+    rows = [*read_curve(path), point]
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".csv.tmp")
+    with tmp.open("w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=CURVE_FIELDS)
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({k: ("" if row.get(k) is None else row.get(k)) for k in CURVE_FIELDS})
+    os.replace(tmp, path)
+
+
+def best_by_step(points: Sequence[dict[str, Any]]) -> list[tuple[int, float, str]]:
+    """Per evaluated step, the best rule's score: (step, score, rule), in step order."""
+    best: dict[int, tuple[float, str]] = {}
+    for p in points:
+        score = p["normalized_score"]
+        if score is not None and (p["step"] not in best or score > best[p["step"]][0]):
+            best[p["step"]] = (float(score), str(p["rule"]))
+    return [(step, *best[step]) for step in sorted(best)]
+
+
+def stop_reason(run: CampaignRun, points: Sequence[dict[str, Any]], step: int) -> str | None:
+    """Why the run stops at ``step`` given its curve, or None to train on."""
+    curve = best_by_step(points)
+    if run.target is not None and curve and curve[-1][1] >= run.target:
+        return f"target {run.target:g} reached ({curve[-1][1]:.1f} at step {curve[-1][0]})"
+    if step >= run.step_cap:
+        return f"step cap {run.step_cap} reached"
+    after_min = [score for s, score, _ in curve if s >= run.min_steps]
+    if len(after_min) > run.plateau_evals:
+        earlier, recent = max(after_min[: -run.plateau_evals]), after_min[-run.plateau_evals :]
+        if max(recent) <= earlier:
+            return f"plateau: no gain over the last {run.plateau_evals} evaluations (best {earlier:.1f})"
+    return None
+
+
+# ---- one run -----------------------------------------------------------------------------
+
+
+def machine() -> str:
+    """The machine a budget was spent on, in words."""
+    model = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return f"{os.cpu_count()}-core {model}, torch {torch.__version__}, {torch.get_num_threads()} thread(s)"
+
+
+def _bundled_start(run: CampaignRun) -> str | None:
+    """The registry name to start from when the run has no folder: its bundled checkpoint, if any."""
+    entry = load_registry().get(run.name)
+    return run.name if entry is not None and entry.status == "bundled" else None
+
+
+def _train_to(campaign: Campaign, run: CampaignRun, step: int, report: Callable[[str], None]) -> Path:
+    """Train the run to ``step`` gradient steps in all; its final model."""
+    common: dict[str, Any] = {"log_folder": campaign.log_folder, "save_freq": run.eval_every, "progress": False}
+    common["log_interval"] = max(1, min(1000, run.eval_every))
+    if run_dirs(campaign.log_folder, run.algo, run.task):
+        return train(TrainRequest(run.algo, run.task, resume=True, n_timesteps=step, **common))
+    start = _bundled_start(run)
+    if start is not None:
+        steps_before = load_model(start).num_timesteps
+        report(f"{run.name}: no run folder; continuing the bundled checkpoint from step {steps_before}")
+        more = max(1, step - steps_before)
+        return train(TrainRequest(run.algo, run.task, trained_agent=start, n_timesteps=more, **common))
+    return train(
+        TrainRequest(run.algo, run.task, n_timesteps=step, hyperparameters=dict(run.hyperparameters), **common)
+    )
+
+
+def _current_step(campaign: Campaign, run: CampaignRun) -> int:
+    """The step the run stands at: its newest checkpoint, else the bundled checkpoint's, else 0."""
+    model = _current_model(campaign, run)
+    return 0 if model is None else load_model(str(model)).num_timesteps
+
+
+def _current_model(campaign: Campaign, run: CampaignRun) -> Path | None:
+    """The file of the run's current weights: its newest checkpoint, else the bundled file, else None."""
+    runs = run_dirs(campaign.log_folder, run.algo, run.task)
+    if runs:
+        return latest_checkpoint(runs[-1])
+    start = _bundled_start(run)
+    return resolve(start) if start is not None else None
+
+
+def _evaluate(model_path: Path, run: CampaignRun, rule: dict[str, Any], episodes: int) -> dict[str, Any]:
+    model = load_model(str(model_path), **rule)
+    n_envs = min(run.eval_envs, episodes)
+    result = evaluate(model, run.task, episodes, n_envs, 0, True, name=str(model_path))
+    return evaluation_row(model, result, seed=0, n_envs=n_envs, deterministic=True)
+
+
+def _record_point(
+    campaign: Campaign, run: CampaignRun, step: int, seconds: float, report: Callable[[str], None]
+) -> None:
+    """Evaluate the run's current weights under each rule not yet on the curve at ``step``."""
+    path = curve_path(campaign, run)
+    done = {p["rule"] for p in read_curve(path) if p["step"] == step}
+    model_path = _current_model(campaign, run)
+    assert model_path is not None
+    for rule_name, rule in run.rules.items():
+        if rule_name in done:
+            continue
+        row = _evaluate(model_path, run, rule, run.eval_episodes)
+        point = {"step": step, "rule": rule_name, "episodes": row["episodes"], "mean_return": row["mean_return"]}
+        point |= {k: row.get(k) for k in ("normalized_score", "normalized_score_se", "paper_score")}
+        point |= {"train_seconds": round(seconds, 1), "recorded": time.strftime("%Y-%m-%dT%H:%M:%S")}
+        append_point(path, point)
+        seconds = 0.0  # a segment's training time is counted once, on its first rule
+        report(f"{run.name} step {step} [{rule_name}]: {row.get('normalized_score', float('nan')):.1f}")
+
+
+def advance(campaign: Campaign, run: CampaignRun, report: Callable[[str], None] = print) -> dict[str, Any]:
+    """Train, evaluate and (maybe) bundle ``run`` as far as its stop rules allow; its outcome.
+
+    Safe to kill at any point and call again: training resumes from the last checkpoint, and a
+    curve point missing a rule is evaluated again, nothing else.
+    """
+    torch.set_num_threads(1)
+    if outcome_path(campaign, run).is_file():
+        finished: dict[str, Any] = json.loads(outcome_path(campaign, run).read_text())
+        return finished
+    step, seconds = _current_step(campaign, run), 0.0
+    while True:
+        if step > 0:
+            _record_point(campaign, run, step, seconds, report)
+        points = [p for p in read_curve(curve_path(campaign, run)) if p["step"] <= step]
+        reason = stop_reason(run, points, step)
+        if reason is not None:
+            break
+        started = time.perf_counter()
+        _train_to(campaign, run, run.milestones(step)[0], report)
+        seconds = time.perf_counter() - started
+        step = _current_step(campaign, run)
+    report(f"{run.name}: stops at step {step}: {reason}")
+    outcome = _finish(campaign, run, step, reason, report)
+    path = outcome_path(campaign, run)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(outcome, indent=2))
+    return outcome
+
+
+def outcome_path(campaign: Campaign, run: CampaignRun) -> Path:
+    """Written last, when a run has stopped and its bundling is decided: the run is then done."""
+    return campaign.log_folder / "outcomes" / f"{run.name}.json"
+
+
+def beats(candidate: dict[str, Any], incumbent: dict[str, Any] | None, margin_se: float = BUNDLE_MARGIN_SE) -> bool:
+    """Whether a candidate's score beats the incumbent's by ``margin_se`` SEs of the difference."""
+    if incumbent is None or incumbent.get("normalized_score") is None:
+        return True
+    gap = float(candidate["normalized_score"]) - float(incumbent["normalized_score"])
+    se = math.hypot(
+        float(candidate.get("normalized_score_se") or 0.0), float(incumbent.get("normalized_score_se") or 0.0)
+    )
+    return gap > margin_se * se if se > 0 else gap > 0
+
+
+def _finish(
+    campaign: Campaign, run: CampaignRun, step: int, reason: str, report: Callable[[str], None]
+) -> dict[str, Any]:
+    """The final evaluation under the best rule, and bundling when it beats the bundled checkpoint."""
+    points = [p for p in read_curve(curve_path(campaign, run)) if p["step"] == step]
+    rule_name = max(points, key=lambda p: p["normalized_score"] or -math.inf)["rule"] if points else "default"
+    model = load_model(str(_current_model(campaign, run)), **run.rules.get(rule_name, {}))
+    candidate_file = campaign.log_folder / "candidates" / f"{run.name}-step{step}-{rule_name}.zip"
+    model.save(candidate_file)  # the rule becomes the file's own inference settings
+    row = _evaluate(candidate_file, run, {}, run.final_episodes)
+    outcome: dict[str, Any] = {"run": asdict(run), "step": step, "reason": reason, "rule": rule_name, "final": row}
+    entry = load_registry().get(run.name)
+    incumbent = entry.results if entry is not None and entry.status == "bundled" else None
+    if entry is None or not beats(row, incumbent):
+        shown = f"{incumbent['normalized_score']:.1f}" if incumbent else "none"
+        report(f"{run.name}: {row.get('normalized_score', float('nan')):.1f} does not beat the bundled {shown}")
+        outcome["bundled"] = False
+        return outcome
+    budget = {"gradient_steps": step, "profile": "cpu", "rule": rule_name, "machine": machine()}
+    bundle(run.name, candidate_file, registry_results(row), budget)
+    report(f"{run.name}: bundled at {row['normalized_score']:.1f} (was {incumbent and incumbent['normalized_score']})")
+    outcome["bundled"] = True
+    if run.habit is not None:
+        outcome["habit"] = _habitize(campaign, run, report)
+    return outcome
+
+
+def _habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None]) -> dict[str, Any]:
+    """Train HI from the newly bundled teacher; bundle it when it beats the bundled habit."""
+    habit = dict(run.habit or {})
+    teacher = str(resolve(run.name))
+    final = train(
+        TrainRequest(
+            "hi",
+            run.task,
+            log_folder=campaign.log_folder,
+            n_timesteps=habit.get("n_timesteps"),
+            hyperparameters=dict(habit.get("hyperparameters") or {}),
+            teacher=teacher,
+            progress=False,
+        )
+    )
+    habit_model = load_model(str(final))
+    result = evaluate(habit_model, run.task, run.final_episodes, run.eval_envs, 0, True, name=str(final))
+    row = evaluation_row(habit_model, result, seed=0, n_envs=run.eval_envs, deterministic=True)
+    name = f"hi-{run.task}"
+    try:
+        entry = load_registry()[name]
+    except KeyError:
+        raise RegistryError(f"{name!r} is not in the registry") from None
+    bundled = beats(row, entry.results if entry.status == "bundled" else None)
+    if bundled:
+        bundle(name, final, registry_results(row), {"gradient_steps": habit_model.num_timesteps, "teacher": run.name})
+    report(f"{name}: {row.get('normalized_score', float('nan')):.1f} ({'bundled' if bundled else 'not bundled'})")
+    return {"final": row, "bundled": bundled}
+
+
+# ---- many runs ---------------------------------------------------------------------------
+
+
+def run_status(campaign: Campaign, run: CampaignRun) -> dict[str, Any]:
+    """Steps, last curve point, target and state of one run, without training anything."""
+    runs = run_dirs(campaign.log_folder, run.algo, run.task)
+    done = outcome_path(campaign, run).is_file()
+    outcome = json.loads(outcome_path(campaign, run).read_text()) if done else None
+    curve = best_by_step(read_curve(curve_path(campaign, run)))
+    steps = _current_step(campaign, run)
+    if outcome is not None:
+        state = f"done: {outcome['reason']}" + (" (bundled)" if outcome.get("bundled") else "")
+    else:
+        state = "running" if runs else "not started"
+    return {
+        "run": run.name,
+        "steps": steps,
+        "step_cap": run.step_cap,
+        "last_score": curve[-1][1] if curve else None,
+        "last_rule": curve[-1][2] if curve else None,
+        "target": run.target,
+        "state": state,
+    }
+
+
+def run_campaign(
+    campaign: Campaign, jobs: int = 2, only: Sequence[str] = (), report: Callable[[str], None] = print
+) -> list[dict[str, Any]]:
+    """Advance every run (or those named in ``only``), ``jobs`` at a time in worker processes."""
+    selected = [r for r in campaign.runs if not only or r.name in only]
+    if jobs <= 1:
+        return [advance(campaign, run, report) for run in selected]
+    context = multiprocessing.get_context("spawn")  # torch and MuJoCo do not survive fork well
+    with concurrent.futures.ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
+        futures = {pool.submit(advance, campaign, run): run for run in selected}
+        outcomes = []
+        for future in concurrent.futures.as_completed(futures):
+            outcome = future.result()
+            report(f"{futures[future].name}: done at step {outcome['step']} ({outcome['reason']})")
+            outcomes.append(outcome)
+    return outcomes
+
+
+def plot_curves(campaign: Campaign, out: Path) -> list[Path]:
+    """One PNG per run with a curve: score against gradient steps per rule, the target and the
+    paper's score as lines."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # after choosing the headless backend
+
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for run in campaign.runs:
+        points = read_curve(curve_path(campaign, run))
+        if not points:
+            continue
+        fig, ax = plt.subplots(figsize=(5, 3.2))
+        for rule in run.rules:
+            mine = [p for p in points if p["rule"] == rule and p["normalized_score"] is not None]
+            if mine:
+                steps = [p["step"] for p in mine]
+                scores = [p["normalized_score"] for p in mine]
+                errors = [p["normalized_score_se"] or 0.0 for p in mine]
+                ax.errorbar(steps, scores, yerr=errors, marker="o", capsize=2, label=f"{run.algo.upper()} ({rule})")
+        if run.paper is not None:
+            ax.axhline(run.paper, color="gray", linestyle="--", label=f"paper {run.paper:g} (D4RL data)")
+        if run.target is not None:
+            ax.axhline(run.target, color="green", linestyle=":", label=f"target {run.target:g}")
+        ax.set_xlabel("gradient steps")
+        ax.set_ylabel("normalized score")
+        ax.set_title(f"{run.name} ({points[-1]['episodes']} episodes a point)")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        path = out / f"curve-{run.name}.png"
+        fig.savefig(path, dpi=120)
+        plt.close(fig)
+        written.append(path)
+    return written

@@ -1,0 +1,155 @@
+"""Campaigns: killed and restarted, resumed from the bundled checkpoint, and bundling conservatively."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from habi_zoo import DQL
+from habi_zoo.registry import load_registry, save_registry, sha256_file
+from habi_zoo.resources import checkpoints_file
+from habi_zoo.runs.campaign import CampaignRun, beats, load_campaign, read_curve, stop_reason
+
+BUNDLED_STEPS = 20000  # dql-maze2d-umaze, the bundled checkpoint the runs continue
+
+
+def _spec(tmp_path: Path, **run: object) -> Path:
+    entry = {"task": "maze2d-umaze", "step_cap": BUNDLED_STEPS + 60, "eval_every": 20} | run
+    spec = {
+        "name": "tiny",
+        "log_folder": str(tmp_path / "logs"),
+        "defaults": {"algo": "dql", "eval_episodes": 2, "final_episodes": 4, "eval_envs": 2, "habit": None},
+        "runs": [entry],
+    }
+    path = tmp_path / "tiny.yml"
+    path.write_text(yaml.safe_dump(spec))
+    return path
+
+
+def _registry(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, bundled_score: float) -> Path:
+    """A copy of the registry whose dql-maze2d-umaze records ``bundled_score`` (its file stays the
+    packaged one); bundling writes beside the copy, never into the package's zoo/."""
+    registry = tmp_path / "checkpoints.yaml"
+    shutil.copy(checkpoints_file(), registry)
+    monkeypatch.setenv("HABI_ZOO_REGISTRY", str(registry))
+    entries = load_registry(registry)
+    entries["dql-maze2d-umaze"].results = {"normalized_score": bundled_score, "normalized_score_se": 1.0}
+    save_registry(entries, registry)
+    return registry
+
+
+def _campaign(tmp_path: Path, spec: Path) -> subprocess.Popen[str]:
+    return subprocess.Popen(
+        [sys.executable, "-m", "habi_zoo", "campaign", "run", str(spec), "--jobs", "1"],
+        cwd=tmp_path,
+        env={**os.environ, "HABI_ZOO_CACHE": str(tmp_path / "cache"), "PYTHONUNBUFFERED": "1"},
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
+
+
+def _curve(tmp_path: Path, spec: Path) -> list[tuple[int, str]]:
+    campaign = load_campaign(spec, curves_dir=tmp_path / "zoo" / "curves")
+    return [(p["step"], p["rule"]) for p in read_curve(campaign.curves_dir / "dql-maze2d-umaze.csv")]
+
+
+def test_a_killed_campaign_restarts_where_it_stopped_and_bundles_a_better_checkpoint(
+    umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    registry = _registry(tmp_path, monkeypatch, bundled_score=-1000.0)  # any new checkpoint beats it
+    spec = _spec(tmp_path)
+    curves = tmp_path / "zoo" / "curves" / "dql-maze2d-umaze.csv"
+    first = _campaign(tmp_path, spec)
+    deadline = time.time() + 600
+    while (not curves.is_file() or len(curves.read_text().splitlines()) < 3) and time.time() < deadline:
+        time.sleep(0.2)  # the bundled start and the first trained point are on the curve
+    first.send_signal(signal.SIGKILL)
+    first.wait(timeout=30)
+    assert _curve(tmp_path, spec)[:2] == [(BUNDLED_STEPS, "default"), (BUNDLED_STEPS + 20, "default")]
+
+    second = _campaign(tmp_path, spec)
+    out, _ = second.communicate(timeout=900)
+    assert second.returncode == 0, out
+    assert "resuming" in out and "continuing the bundled checkpoint" not in out  # from the run folder
+    steps = [BUNDLED_STEPS + k for k in (0, 20, 40, 60)]
+    assert _curve(tmp_path, spec) == [(s, "default") for s in steps]  # each point once
+    run = tmp_path / "logs" / "dql" / "maze2d-umaze_1"
+    assert DQL.load(run / "dql-maze2d-umaze.zip").num_timesteps == BUNDLED_STEPS + 60
+    entry = load_registry(registry)["dql-maze2d-umaze"]
+    assert entry.sha256 == sha256_file(tmp_path / "zoo" / "dql-maze2d-umaze.zip")  # bundled beside the copy
+    assert entry.budget is not None and entry.budget["gradient_steps"] == BUNDLED_STEPS + 60
+    assert entry.results is not None and entry.results["episodes"] == 4
+    # a finished campaign does nothing more
+    third = _campaign(tmp_path, spec)
+    out, _ = third.communicate(timeout=300)
+    assert third.returncode == 0 and "resuming" not in out and len(_curve(tmp_path, spec)) == 4
+    status = subprocess.run(
+        [sys.executable, "-m", "habi_zoo", "campaign", "status", str(spec)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert "| dql-maze2d-umaze | 20,060 / 20,060 |" in status.stdout and "done: step cap" in status.stdout
+
+
+def test_without_its_run_folder_a_run_continues_the_bundled_checkpoint_and_keeps_a_better_bundle(
+    umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    registry = _registry(tmp_path, monkeypatch, bundled_score=1000.0)  # nothing beats it
+    before = registry.read_text()
+    spec = _spec(tmp_path, step_cap=BUNDLED_STEPS + 20)
+    first = _campaign(tmp_path, spec)
+    run = tmp_path / "logs" / "dql" / "maze2d-umaze_1"
+    deadline = time.time() + 600
+    while not (run / "config.yaml").is_file() and time.time() < deadline:
+        time.sleep(0.2)
+    first.send_signal(signal.SIGKILL)
+    first.wait(timeout=30)
+    shutil.rmtree(tmp_path / "logs" / "dql")  # a fresh machine: the run folder is gone
+    second = _campaign(tmp_path, spec)
+    out, _ = second.communicate(timeout=900)
+    assert second.returncode == 0, out
+    assert f"continuing the bundled checkpoint from step {BUNDLED_STEPS}" in out
+    assert DQL.load(run / "dql-maze2d-umaze.zip").num_timesteps == BUNDLED_STEPS + 20
+    assert "does not beat the bundled 1000.0" in out
+    assert registry.read_text() == before and not (tmp_path / "zoo" / "dql-maze2d-umaze.zip").exists()
+
+
+def test_stop_rules_and_the_bundle_margin() -> None:
+    run = CampaignRun("dql", "hopper-medium", step_cap=100, target=80.0, eval_every=10, min_steps=30)
+
+    def curve(*scores: float) -> list[dict[str, object]]:
+        return [{"step": 10 * (i + 1), "rule": "r", "normalized_score": s} for i, s in enumerate(scores)]
+
+    assert stop_reason(run, curve(10, 20), 20) is None
+    assert "target 80 reached" in str(stop_reason(run, curve(10, 85), 20))
+    assert "step cap" in str(stop_reason(run, curve(10, 20), 100))
+    # no gain over 3 evaluations once 30 steps are done: 50 at step 30, then 49, 50, 48
+    assert "plateau" in str(stop_reason(run, curve(10, 20, 50, 49, 50, 48), 60))
+    assert stop_reason(run, curve(10, 20, 50, 49, 50, 51), 60) is None
+    assert run.milestones(0) == list(range(10, 101, 10)) and run.milestones(95) == [100]
+    # 2 standard errors of the difference: 55 +- 2 against 50 +- 1 is 5 > 2 * 2.24
+    assert beats({"normalized_score": 55, "normalized_score_se": 2}, {"normalized_score": 50, "normalized_score_se": 1})
+    assert not beats(
+        {"normalized_score": 54, "normalized_score_se": 2}, {"normalized_score": 50, "normalized_score_se": 1}
+    )
+    assert beats({"normalized_score": 1.0, "normalized_score_se": 0.5}, None)
+
+
+def test_a_campaign_file_with_a_typo_is_refused(tmp_path: Path) -> None:
+    spec = tmp_path / "bad.yml"
+    spec.write_text(yaml.safe_dump({"runs": [{"algo": "dql", "task": "maze2d-umaze", "step_cap": 10, "eval_evry": 5}]}))
+    with pytest.raises(ValueError, match="unknown keys \\['eval_evry'\\]"):
+        load_campaign(spec)
+    spec.write_text(yaml.safe_dump({"runs": [{"algo": "ppo", "task": "maze2d-umaze", "step_cap": 10}]}))
+    with pytest.raises(ValueError, match="choose from dql, dv, hi"):
+        load_campaign(spec)

@@ -218,6 +218,12 @@ def resolve(name_or_path: str | os.PathLike[str], algo: str | None = None) -> Pa
                 return _verified(bundled, entry.sha256, f"bundled {name}")
         if entry.repo_id and entry.file:
             return _from_hub(entry.repo_id, entry.file, entry.revision, entry.sha256)
+        if entry.bundled_path:
+            raise RegistryError(
+                f"{name!r} is bundled as {entry.bundled_path} in the source repository, which is not here (an "
+                "installed wheel does not carry zoo/) and has no Hub repo: load it from a checkout of "
+                "habi-zoo, or publish it with `habi-zoo upload`"
+            )
         raise RegistryError(f"{name!r} is registered but its file {entry.file!r} is neither bundled nor on the hub")
     if name.count("/") == 1 and not name.endswith(".zip"):  # a hub repo id: <org>/<name>.zip at main
         return _from_hub(name, f"{name.split('/')[1]}.zip", None, None)

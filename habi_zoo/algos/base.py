@@ -8,10 +8,12 @@ the pickle-free zip of :mod:`habi_zoo.common.checkpoint`.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import sys
 import time
 from abc import abstractmethod
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, ClassVar, Generic, Self, TypeVar, overload
 
@@ -455,9 +457,33 @@ class OfflineAlgorithm(BaseAlgorithm):
     def _restore_extra_fields(self, extra: dict[str, Any]) -> None:
         """Read back what :meth:`_extra_checkpoint_fields` wrote (absent in older checkpoints)."""
 
-    def save(self, path: str | os.PathLike[str], exclude: Any = None, include: Any = None) -> None:  # type: ignore[override]
-        """Write the checkpoint zip (``.zip`` is added to a name without suffix)."""
-        write_checkpoint(path, self.checkpoint_header(), self.policy.state_dict())
+    def save(  # type: ignore[override]
+        self, path: str | os.PathLike[str], exclude: Any = None, include: Any = None, *, inference_only: bool = False
+    ) -> None:
+        """Write the checkpoint zip (``.zip`` is added to a name without suffix).
+
+        ``inference_only=True`` leaves out the weights only training uses (:meth:`inference_parts`),
+        as bundled files do; ``--trained-agent`` rebuilds them on load (:meth:`_restore_omitted`).
+        """
+        state = self.policy.state_dict()
+        header = self.checkpoint_header()
+        if inference_only:
+            keep = set(self.inference_parts())
+            state = {k: v for k, v in state.items() if k.split(".")[0] in keep}
+            omitted = sorted({k.split(".")[0] for k in self.policy.state_dict()} - keep)
+            header = dataclasses.replace(header, omitted=tuple(omitted))
+        write_checkpoint(path, header, state)
+
+    def inference_parts(self) -> tuple[str, ...]:
+        """The policy's submodules that ``predict`` and ``propose`` use, with the current settings
+        (default: all of them)."""
+        return tuple(name for name, _ in self.policy.named_children()) + tuple(
+            name for name, _ in self.policy.named_parameters(recurse=False)
+        )
+
+    def _restore_omitted(self, omitted: Sequence[str]) -> None:
+        """Rebuild the submodules an inference-only file left out from those it kept (a no-op unless
+        the algorithm omits any)."""
 
     def optimizers(self) -> dict[str, torch.optim.Optimizer]:
         """The model's optimizers by attribute name (saved for ``--resume``)."""
@@ -521,7 +547,8 @@ class OfflineAlgorithm(BaseAlgorithm):
         model.task_name = header.task
         model._setup_model()
         model._restore_extra_fields(header.extra)
-        load_state_strict(model.policy, tensors, str(path))
+        load_state_strict(model.policy, tensors, str(path), header.omitted)
+        model._restore_omitted(header.omitted)
         model.policy.to(model.device)
         model.policy.eval()
         model.num_timesteps = header.num_timesteps

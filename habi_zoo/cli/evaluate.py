@@ -15,7 +15,7 @@ from habi_zoo.common.checkpoint import CheckpointError
 from habi_zoo.common.ray_runtime import RayNotInstalledError
 from habi_zoo.data.tasks import UnknownTaskError, get_task
 from habi_zoo.distributed.evaluation import distributed_evaluate
-from habi_zoo.evaluation import EPISODE_NOISE, evaluate, model_scores
+from habi_zoo.evaluation import evaluate, evaluation_row
 from habi_zoo.registry import RegistryError
 from habi_zoo.runs.folders import newest_finished_model
 
@@ -75,14 +75,7 @@ def evaluate_models(
             )
         else:
             result = evaluate(model, task, episodes, n_envs, seed, deterministic, name=str(name), progress=progress)
-        scores = model_scores(model, result.returns)
-        rows.append(
-            result.summary(scores)
-            | {"algo": model.algorithm_name, "n_candidates": getattr(model, "n_candidates", None)}
-            | {"sampler": model._sampler_settings(), "seed": seed, "n_envs": n_envs, "deterministic": deterministic}
-            | {"noise": EPISODE_NOISE if deterministic else f"model generator (seeded {seed})"}
-            | {"returns": result.returns, "action_digests": result.action_digests}
-        )
+        rows.append(evaluation_row(model, result, seed, n_envs, deterministic))
     return rows
 
 

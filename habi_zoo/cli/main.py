@@ -10,7 +10,7 @@ from habi_zoo.version import __version__
 
 def _commands() -> dict[str, Callable[[Sequence[str] | None], int]]:
     # imported on dispatch: the commands load torch and the envs, and `habi-zoo --help` need not
-    from habi_zoo.cli import bench, datasets, enjoy, evaluate, sweep, train, zoo
+    from habi_zoo.cli import bench, campaign, datasets, enjoy, evaluate, sweep, train, zoo
 
     return {
         "datasets": datasets.main,
@@ -19,6 +19,7 @@ def _commands() -> dict[str, Callable[[Sequence[str] | None], int]]:
         "enjoy": enjoy.main,
         "bench": bench.main,
         "sweep": sweep.main,
+        "campaign": campaign.main,
         "list": zoo.list_main,
         "download": zoo.download_main,
         "upload": zoo.upload_main,
@@ -35,6 +36,7 @@ commands:
   enjoy      watch a model, or record it to mp4/gif headless
   bench      decision speed side by side, a table and a score/frequency plot
   sweep      multi-seed train -> evaluate jobs on Ray, a mean +- SE table (habi-zoo[ray])
+  campaign   long resumable runs with learning curves and conservative bundling (campaigns/*.yml)
   list       every checkpoint of the registry and where its file is
   download   fetch and verify a registered checkpoint (habi-zoo download NAME)
   upload     publish a checkpoint with a model card (habi-zoo upload NAME --repo-id ORG/NAME)

@@ -11,8 +11,10 @@ from typing import Any
 
 from habi_zoo.algos import ALGORITHM_NAMES
 from habi_zoo.algos.hyperparams import parse_overrides
+from habi_zoo.evaluation import registry_results
 from habi_zoo.hub import download, registry_rows, upload
-from habi_zoo.registry import RegistryError, bundle, record_results
+from habi_zoo.registry import RegistryError, record_results
+from habi_zoo.runs.bundling import bundle_for_inference
 
 LIST_COLUMNS = ("name", "status", "task", "dataset", "score", "decisions/s", "file")
 
@@ -110,30 +112,13 @@ def eval_results(path: Path, name: str | None = None) -> dict[str, Any]:
         rows = [r for r in rows if Path(str(r["name"])).stem == Path(name).stem] or rows
     if len(rows) != 1:
         raise ValueError(f"{path} has {len(rows)} rows; name the model to take with --eval-name")
-    r = rows[0]
-    keep = (
-        "normalized_score",
-        "normalized_score_se",
-        "paper_score",
-        "paper_score_se",
-        "paper_metric",
-        "mean_return",
-        "return_se",
-        "success_rate",
-        "episodes",
-    )
-    out: dict[str, Any] = {k: (round(r[k], 3) if isinstance(r[k], float) else r[k]) for k in keep if k in r}
-    out["decisions_per_second"] = round(float(r["decisions_per_second"]), 1)
-    for key in ("seed", "n_envs", "deterministic", "noise", "sampler", "dataset_id"):
-        if key in r:
-            out[key] = r[key]
-    return out
+    return registry_results(rows[0])
 
 
 def bundle_main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         prog="habi-zoo bundle",
-        description="Copy a trained checkpoint into zoo/ and record its sha256, budget and results.",
+        description="Copy a trained checkpoint into zoo/, inference-only, and record its sha256, budget and results.",
     )
     parser.add_argument("name", help="registry name, e.g. hi-maze2d-umaze")
     parser.add_argument(
@@ -170,7 +155,7 @@ def bundle_main(argv: Sequence[str] | None = None) -> int:
             record_results(args.name, results)
             print(f"recorded new results of {args.name}")
             return 0
-        entry = bundle(args.name, args.file, results, parse_overrides(args.budget) or None)
+        entry = bundle_for_inference(args.name, args.file, results, parse_overrides(args.budget) or None)
     except (RegistryError, ValueError, OSError, KeyError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -14,6 +14,7 @@ import os
 import platform
 import tempfile
 import zipfile
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -75,6 +76,8 @@ class CheckpointHeader:
     extra: dict[str, Any] = field(default_factory=dict)
     library_versions: dict[str, str] | None = None
     """The versions that wrote the file (read back; a new save records the current ones)."""
+    omitted: tuple[str, ...] = ()
+    """Submodules of the policy left out of an inference-only file (training-only weights)."""
 
     @property
     def algo(self) -> str:
@@ -101,6 +104,7 @@ class CheckpointHeader:
             "teacher_name": self.teacher_name,
             "seed": self.seed,
             "num_timesteps": self.num_timesteps,
+            **({"omitted": list(self.omitted)} if self.omitted else {}),
             **self.extra,
         }
 
@@ -134,6 +138,7 @@ class CheckpointHeader:
                 num_timesteps=int(raw.get("num_timesteps", 0)),
                 extra={k: v for k, v in raw.items() if k not in known and k not in ENVELOPE_KEYS},
                 library_versions=raw.get("library_versions"),
+                omitted=tuple(str(part) for part in raw.get("omitted") or ()),
             )
         except (KeyError, TypeError, ValueError, AttributeError, IndexError) as exc:
             raise CheckpointError(f"{source}: config.json is incomplete or invalid: {exc!r}") from exc
@@ -231,20 +236,27 @@ def read_header(path: str | os.PathLike[str], expected_algorithm: str | None = N
     return CheckpointHeader.from_json(config, str(path))
 
 
-def load_state_strict(module: torch.nn.Module, tensors: dict[str, torch.Tensor], source: str) -> None:
-    """``load_state_dict`` whose missing, unexpected or mis-shaped tensors raise a CheckpointError."""
+def load_state_strict(
+    module: torch.nn.Module, tensors: dict[str, torch.Tensor], source: str, omitted: Sequence[str] = ()
+) -> None:
+    """``load_state_dict`` whose missing, unexpected or mis-shaped tensors raise a CheckpointError.
+
+    Tensors under the submodules named in ``omitted`` (an inference-only file) may be absent; they
+    keep the module's own values.
+    """
     own = module.state_dict()
-    missing = sorted(set(own) - set(tensors))
+    prefixes = tuple(f"{part}." for part in omitted)
+    missing = sorted(k for k in set(own) - set(tensors) if not k.startswith(prefixes))
     unexpected = sorted(set(tensors) - set(own))
     if missing or unexpected:
         raise CheckpointError(f"{source}: missing tensors {missing[:5]}, unexpected tensors {unexpected[:5]}")
     for name, value in own.items():
-        if tuple(tensors[name].shape) != tuple(value.shape):
+        if name in tensors and tuple(tensors[name].shape) != tuple(value.shape):
             raise CheckpointError(
                 f"{source}: tensor {name!r} has shape {tuple(tensors[name].shape)}, "
                 f"the model expects {tuple(value.shape)}"
             )
-    module.load_state_dict(tensors)
+    module.load_state_dict(tensors, strict=not omitted)
 
 
 def _umask() -> int:

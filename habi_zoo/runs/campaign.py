@@ -43,6 +43,7 @@ from habi_zoo.algos import ALGORITHM_NAMES, load_model
 from habi_zoo.data.tasks import get_task
 from habi_zoo.evaluation import evaluate, evaluation_row, registry_results
 from habi_zoo.registry import RegistryError, bundle, load_registry, resolve, zoo_folder
+from habi_zoo.runs.bundling import bundle_for_inference
 from habi_zoo.runs.folders import latest_checkpoint, run_dirs
 from habi_zoo.runs.train import TrainRequest, train
 
@@ -337,7 +338,7 @@ def _finish(
     rule_name = max(points, key=lambda p: p["normalized_score"] or -math.inf)["rule"] if points else "default"
     model = load_model(str(_current_model(campaign, run)), **run.rules.get(rule_name, {}))
     candidate_file = campaign.log_folder / "candidates" / f"{run.name}-step{step}-{rule_name}.zip"
-    model.save(candidate_file)  # the rule becomes the file's own inference settings
+    model.save(candidate_file, inference_only=True)  # the rule becomes the file's own inference settings
     row = _evaluate(candidate_file, run, {}, run.final_episodes)
     outcome: dict[str, Any] = {"run": asdict(run), "step": step, "reason": reason, "rule": rule_name, "final": row}
     entry = load_registry().get(run.name)
@@ -348,7 +349,7 @@ def _finish(
         outcome["bundled"] = False
         return outcome
     budget = {"gradient_steps": step, "profile": "cpu", "rule": rule_name, "machine": machine()}
-    bundle(run.name, candidate_file, registry_results(row), budget)
+    bundle(run.name, candidate_file, registry_results(row), budget)  # already inference-only
     report(f"{run.name}: bundled at {row['normalized_score']:.1f} (was {incumbent and incumbent['normalized_score']})")
     outcome["bundled"] = True
     if run.habit is not None:
@@ -381,7 +382,8 @@ def _habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None
         raise RegistryError(f"{name!r} is not in the registry") from None
     bundled = beats(row, entry.results if entry.status == "bundled" else None)
     if bundled:
-        bundle(name, final, registry_results(row), {"gradient_steps": habit_model.num_timesteps, "teacher": run.name})
+        budget = {"gradient_steps": habit_model.num_timesteps, "teacher": run.name, "machine": machine()}
+        bundle_for_inference(name, final, registry_results(row), budget)
     report(f"{name}: {row.get('normalized_score', float('nan')):.1f} ({'bundled' if bundled else 'not bundled'})")
     return {"final": row, "bundled": bundled}
 

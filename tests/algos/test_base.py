@@ -4,7 +4,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
+import torch
 from torch import nn
 
 from habi_zoo.algos import ALGORITHM_NAMES, algorithm_class, algorithm_key
@@ -48,3 +50,38 @@ def test_inference_settings_are_saved_once_and_validated(tmp_path: Path) -> None
     with pytest.raises(ValueError, match="Did you mean: n_candidates"):
         HI.load(tmp_path / "habit.zip", n_candidatez=3)
     assert habit.n_candidates == 1  # a refused change leaves the settings as they were
+
+
+@pytest.mark.parametrize("algo", ["dql", "dv"])
+def test_an_inference_only_file_acts_the_same_and_trains_on(algo: str, tmp_path: Path) -> None:
+    from habi_zoo.common.checkpoint import read_header
+    from tests.algos.dql.helpers import TINY, dict_dataset
+    from tests.algos.dv.test_dv import TINY_DV
+
+    cls = algorithm_class(algo)
+    model = cls("MlpPolicy", dict_dataset(), seed=0, **(TINY if algo == "dql" else TINY_DV)).learn(30, log_interval=0)
+    model.save(tmp_path / "full.zip")
+    model.save(tmp_path / "lean.zip", inference_only=True)
+    omitted = {"dql": ("actor", "critic"), "dv": ("invdyn", "planner")}[algo]
+    assert read_header(tmp_path / "lean.zip").omitted == omitted
+    assert (tmp_path / "lean.zip").stat().st_size < 0.8 * (tmp_path / "full.zip").stat().st_size
+    obs = {"observation": np.zeros((4, 3), np.float32), "desired_goal": np.ones((4, 2), np.float32)}
+    lean = cls.load(tmp_path / "lean.zip")
+    np.testing.assert_array_equal(lean.predict(obs, deterministic=True)[0], model.predict(obs, deterministic=True)[0])
+    for part in omitted:  # rebuilt from the kept twin, so --trained-agent trains on from there
+        kept = getattr(lean.policy, {"actor": "actor_ema", "critic": "critic_target"}.get(part, f"{part}_ema"))
+        for rebuilt, twin in zip(getattr(lean.policy, part).parameters(), kept.parameters(), strict=True):
+            assert torch.equal(rebuilt, twin)
+    lean.set_dataset(dict_dataset())
+    lean.learn(5, reset_num_timesteps=False, log_interval=0)
+    assert lean.num_timesteps == 35
+
+
+def test_dql_keeps_the_online_actor_when_it_acts_with_it(tmp_path: Path) -> None:
+    from habi_zoo.algos.dql import DQL
+    from habi_zoo.common.checkpoint import read_header
+    from tests.algos.dql.helpers import TINY, dict_dataset
+
+    model = DQL("MlpPolicy", dict_dataset(), seed=0, inference_actor="online", **TINY).learn(20, log_interval=0)
+    model.save(tmp_path / "lean.zip", inference_only=True)
+    assert read_header(tmp_path / "lean.zip").omitted == ("actor_ema", "critic")

@@ -8,6 +8,7 @@ sampled and the critic picks one.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any, ClassVar
 
 import numpy as np
@@ -19,6 +20,7 @@ from habi_zoo.algos.base import OfflineAlgorithm, SamplerSetting
 from habi_zoo.algos.dql.config import DQLConfig, DQLSampler
 from habi_zoo.algos.dql.inference import DecisionKernel
 from habi_zoo.algos.dql.policies import DQLPolicy
+from habi_zoo.common.checkpoint import CheckpointError
 from habi_zoo.common.ema import ema_update, frozen_weights, hard_update, polyak_update
 from habi_zoo.common.noise import NoiseSource, SharedStream
 from habi_zoo.common.optim import adam
@@ -150,6 +152,18 @@ class DQL(OfflineAlgorithm):
 
     def _inference_actor(self) -> nn.Module:
         return self.policy.actor_ema if self.inference_actor == "ema" else self.policy.actor
+
+    def inference_parts(self) -> tuple[str, ...]:
+        """The inference actor and the target critic, whose min-Q picks among the candidates."""
+        return ("actor_ema" if self.inference_actor == "ema" else "actor", "critic_target")
+
+    def _restore_omitted(self, omitted: Sequence[str]) -> None:
+        """Each omitted network from its kept twin: actor and EMA actor, critic and target critic."""
+        twins = {"actor": "actor_ema", "actor_ema": "actor", "critic": "critic_target", "critic_target": "critic"}
+        for part in omitted:
+            if part not in twins or twins[part] in omitted:
+                raise CheckpointError(f"a DQL checkpoint cannot omit {part!r} and its twin: one is needed to act")
+            hard_update(getattr(self.policy, part), getattr(self.policy, twins[part]))
 
     def _candidates(self, obs: torch.Tensor, n: int, noise: NoiseSource) -> tuple[torch.Tensor, torch.Tensor]:
         """Normalized obs (B, obs_dim) -> actions in [-1, 1] (B, n, act_dim) and values (B, n)."""

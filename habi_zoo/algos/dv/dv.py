@@ -9,7 +9,7 @@ action. It replans at every step.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any, ClassVar
 
 import numpy as np
@@ -20,6 +20,7 @@ from torch import nn
 from habi_zoo.algos.base import OfflineAlgorithm, SamplerSetting
 from habi_zoo.algos.dv.config import DVConfig, DVSampler
 from habi_zoo.algos.dv.returns import returns_to_go, shaped_rewards
+from habi_zoo.common.checkpoint import CheckpointError
 from habi_zoo.common.ema import ema_update, frozen_copy, hard_update, polyak_update
 from habi_zoo.common.noise import NoiseSource, SharedStream
 from habi_zoo.common.optim import adam, adamw
@@ -258,6 +259,17 @@ class DV(OfflineAlgorithm):
             noise=chain_noise,
         )
         return actions[: states.shape[0]]
+
+    def inference_parts(self) -> tuple[str, ...]:
+        """The EMA planner and inverse dynamics, and the critic that picks a plan."""
+        return ("planner_ema", "invdyn_ema", "critic")
+
+    def _restore_omitted(self, omitted: Sequence[str]) -> None:
+        """The online planner and inverse dynamics from their EMA copies."""
+        for part in omitted:
+            if part not in ("planner", "invdyn"):
+                raise CheckpointError(f"a DV checkpoint cannot omit {part!r}: it is needed to act")
+            hard_update(getattr(self.policy, part), getattr(self.policy, f"{part}_ema"))
 
     def _predict_normalized(self, obs: torch.Tensor, noise: NoiseSource) -> torch.Tensor:
         plans = self._sample_plans(obs, self.n_candidates, noise)

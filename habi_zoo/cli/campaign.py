@@ -9,6 +9,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from habi_zoo.cli.train import USER_ERRORS
+from habi_zoo.distributed.campaign import run_campaign_on_ray
 from habi_zoo.runs.campaign import load_campaign, plot_curves, run_campaign, run_status
 
 
@@ -18,6 +19,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("spec", type=Path, help="the campaign's YAML file, e.g. campaigns/locomotion.yml")
     parser.add_argument("-f", "--log-folder", type=Path, help="run folders (default: the spec's log_folder)")
     parser.add_argument("--jobs", type=int, default=2, help="run: runs trained at once, one process each")
+    parser.add_argument("--address", help="run: on the Ray cluster at this address ('auto', host:port)")
     parser.add_argument("--only", nargs="*", default=[], metavar="NAME", help="run: only these runs (dql-TASK)")
     parser.add_argument("--out", type=Path, default=Path("docs/figures"), help="plot: where the PNGs go")
     parser.add_argument("--json", action="store_true", help="status: print the rows as JSON")
@@ -28,7 +30,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         campaign = load_campaign(args.spec, log_folder=args.log_folder)
-        if args.action == "run":
+        if args.action == "run" and args.address:
+            run_campaign_on_ray(campaign, args.address, only=args.only)
+        elif args.action == "run":
             run_campaign(campaign, jobs=args.jobs, only=args.only)
         elif args.action == "status":
             rows = [run_status(campaign, run) for run in campaign.runs]

@@ -72,7 +72,7 @@ class SamplerSetting(Generic[T]):
         return value
 
     def __set__(self, model: OfflineAlgorithm, value: T) -> None:
-        model.sampler = model.sampler.replace(**{self.name: value})
+        model._apply_sampler_settings({self.name: value})
 
 
 class GradientStepProgressBar(ProgressBarCallback):
@@ -262,6 +262,8 @@ class OfflineAlgorithm(BaseAlgorithm):
         self._generator.manual_seed(self._base_seed)
         self._fixed_stream = FixedStream(self._base_seed)
         self.sampler = self.sampler_class.from_config(self.config)
+        self.omitted_parts: tuple[str, ...] = ()
+        """Submodules the loaded file left out (an inference-only checkpoint); rebuilt, not trained."""
         self._build()
 
     @property
@@ -300,7 +302,17 @@ class OfflineAlgorithm(BaseAlgorithm):
         decisions only. A no-op unless overridden."""
 
     def _apply_sampler_settings(self, settings: dict[str, Any]) -> None:
-        self.sampler = self.sampler.replace(**settings)
+        """Validate and apply; refused where the settings need weights an inference-only file left out."""
+        sampler = self.sampler.replace(**settings)
+        previous, self.sampler = self.sampler, sampler
+        missing = sorted(set(self.inference_parts()) & set(self.omitted_parts))
+        if missing:
+            self.sampler = previous
+            raise CheckpointError(
+                f"these inference settings act with {', '.join(missing)}, which this inference-only checkpoint "
+                f"left out (it keeps {', '.join(sorted(set(self.inference_parts()) - set(missing)))}); load the "
+                "full checkpoint from its run folder to act with them"
+            )
 
     # ---- predict ----------------------------------------------------------------------------
 
@@ -385,6 +397,7 @@ class OfflineAlgorithm(BaseAlgorithm):
     ) -> Self:
         """Run ``total_timesteps`` gradient steps, logging ``train/...`` every ``log_interval`` steps."""
         self._require_dataset()
+        self.omitted_parts = ()  # training makes the rebuilt networks the model's own
         if total_timesteps < 1:
             raise ValueError(f"total_timesteps must be >= 1, got {total_timesteps}")
         self.start_time = time.time_ns()
@@ -549,6 +562,7 @@ class OfflineAlgorithm(BaseAlgorithm):
         model._restore_extra_fields(header.extra)
         load_state_strict(model.policy, tensors, str(path), header.omitted)
         model._restore_omitted(header.omitted)
+        model.omitted_parts = header.omitted
         model.policy.to(model.device)
         model.policy.eval()
         model.num_timesteps = header.num_timesteps

@@ -40,6 +40,7 @@ import torch
 import yaml
 
 from habi_zoo.algos import ALGORITHM_NAMES, load_model
+from habi_zoo.common.checkpoint import CheckpointError
 from habi_zoo.data.tasks import get_task
 from habi_zoo.evaluation import evaluate, evaluation_row, registry_results
 from habi_zoo.registry import RegistryError, bundle, load_registry, resolve, zoo_folder
@@ -252,7 +253,12 @@ def _current_model(campaign: Campaign, run: CampaignRun) -> Path | None:
     """The file of the run's current weights: its newest checkpoint, else the bundled file, else None."""
     runs = run_dirs(campaign.log_folder, run.algo, run.task)
     if runs:
-        return latest_checkpoint(runs[-1])
+        checkpoint = latest_checkpoint(runs[-1])
+        if checkpoint is not None or not (runs[-1] / "config.yaml").is_file():
+            return checkpoint
+        # killed before its first checkpoint: a run continuing a trained agent stands at its step
+        agent = (yaml.safe_load((runs[-1] / "config.yaml").read_text()) or {}).get("trained_agent")
+        return resolve(agent["checkpoint"]) if agent else None
     start = _bundled_start(run)
     return resolve(start) if start is not None else None
 
@@ -275,7 +281,11 @@ def _record_point(
     for rule_name, rule in run.rules.items():
         if rule_name in done:
             continue
-        row = _evaluate(model_path, run, rule, run.eval_episodes)
+        try:
+            row = _evaluate(model_path, run, rule, run.eval_episodes)
+        except CheckpointError as exc:  # e.g. the online actor of an inference-only bundled file
+            report(f"{run.name} step {step} [{rule_name}]: not evaluated: {exc}")
+            continue
         point = {"step": step, "rule": rule_name, "episodes": row["episodes"], "mean_return": row["mean_return"]}
         point |= {k: row.get(k) for k in ("normalized_score", "normalized_score_se", "paper_score")}
         point |= {"train_seconds": round(seconds, 1), "recorded": time.strftime("%Y-%m-%dT%H:%M:%S")}

@@ -85,3 +85,20 @@ def test_dql_keeps_the_online_actor_when_it_acts_with_it(tmp_path: Path) -> None
     model = DQL("MlpPolicy", dict_dataset(), seed=0, inference_actor="online", **TINY).learn(20, log_interval=0)
     model.save(tmp_path / "lean.zip", inference_only=True)
     assert read_header(tmp_path / "lean.zip").omitted == ("actor_ema", "critic")
+
+
+def test_an_inference_only_file_refuses_settings_that_need_what_it_left_out(tmp_path: Path) -> None:
+    from habi_zoo.algos.dql import DQL
+    from habi_zoo.common.checkpoint import CheckpointError
+    from tests.algos.dql.helpers import TINY, dict_dataset
+
+    DQL("MlpPolicy", dict_dataset(), seed=0, **TINY).save(tmp_path / "lean.zip", inference_only=True)
+    with pytest.raises(CheckpointError, match="act with actor, which this inference-only checkpoint left out"):
+        DQL.load(tmp_path / "lean.zip", inference_actor="online")
+    lean = DQL.load(tmp_path / "lean.zip")
+    with pytest.raises(CheckpointError, match="left out"):
+        lean.inference_actor = "online"
+    assert lean.inference_actor == "ema"
+    lean.set_dataset(dict_dataset())
+    lean.learn(2, log_interval=0)  # trained on, the rebuilt actor is the model's own
+    lean.inference_actor = "online"

@@ -51,9 +51,9 @@ def test_generate_then_info_and_list(tmp_path: Path) -> None:
     assert "habi-zoo/pointmaze/umaze-v2 [on disk]" in line and "D4RL/pointmaze/umaze-v2 [absent]" in line
     again = run_cli(tmp_path, "datasets", "generate", "maze2d-umaze", "--steps", "10", "--no-progress")
     assert again.returncode == 2 and "already exists" in again.stderr and "--overwrite" in again.stderr
-    # python -m habi_zoo.datasets is the same command
+    # python -m habi_zoo datasets is the same command
     module = subprocess.run(
-        [sys.executable, "-m", "habi_zoo.datasets", "info", "maze2d-umaze", "--json"],
+        [sys.executable, "-m", "habi_zoo", "datasets", "info", "maze2d-umaze", "--json"],
         env={**os.environ, "MINARI_DATASETS_PATH": str(tmp_path)},
         capture_output=True,
         text=True,

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from pathlib import Path
 
 import torch
 
@@ -41,6 +42,12 @@ def main() -> None:
     parser.add_argument("--only", nargs="*", default=[], help="prefixes of the files to redo")
     parser.add_argument("--skip-done", action="store_true", help="skip files already under the current protocol")
     parser.add_argument("--table", action="store_true", help="only print the main results (docs/results.md)")
+    parser.add_argument(
+        "--resume-dir",
+        type=Path,
+        default=Path.home() / ".cache" / "habi-zoo" / "evals",
+        help="blocks of finished episodes, so an interrupted re-recording continues (deterministic files)",
+    )
     args = parser.parse_args()
     torch.set_num_threads(1)
     evals = resource_path("zoo") / "evals"
@@ -61,7 +68,14 @@ def main() -> None:
             continue
         name, overrides, deterministic = variant_of(path.stem, names)
         [row] = evaluate_models(
-            [name], old["episodes"], old["n_envs"], old["seed"], deterministic, sampler=overrides, progress=False
+            [name],
+            old["episodes"],
+            old["n_envs"],
+            old["seed"],
+            deterministic,
+            sampler=overrides,
+            progress=False,
+            resume_dir=args.resume_dir if deterministic else None,
         )
         path.write_text(json.dumps([row], indent=2))
         if path.stem == name:

@@ -3,9 +3,13 @@
 from __future__ import annotations
 
 import hashlib
+import json
+import os
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from pathlib import Path
+from typing import Any, TypeVar
 
 import numpy as np
 from tqdm.auto import tqdm
@@ -80,6 +84,8 @@ def paper_scores(task: str, episode_rewards: list[Any]) -> np.ndarray | None:
     return scaled_score(raw, scoring.ref_min, scoring.ref_max)
 
 
+T = TypeVar("T")
+
 EPISODE_NOISE = "episode streams: NoiseStreams.for_episodes(seed + i)"
 """How a deterministic evaluation draws its noise (recorded in every eval row)."""
 
@@ -108,6 +114,54 @@ class EvalResult:
     @property
     def return_se(self) -> float:
         return float(np.std(self.returns) / np.sqrt(len(self.returns)))
+
+    def to_json(self) -> dict[str, Any]:
+        """Every field as JSON values (rewards as lists)."""
+        return {
+            "name": self.name,
+            "task": self.task,
+            "dataset_id": self.dataset_id,
+            "episodes": self.episodes,
+            "returns": self.returns,
+            "successes": self.successes,
+            "decisions": self.decisions,
+            "decision_seconds": self.decision_seconds,
+            "action_digests": self.action_digests,
+            "rewards": None if self.rewards is None else [np.asarray(r).tolist() for r in self.rewards],
+        }
+
+    @classmethod
+    def from_json(cls, raw: dict[str, Any]) -> EvalResult:
+        rewards = raw.get("rewards")
+        return cls(
+            raw["name"],
+            raw["task"],
+            raw["dataset_id"],
+            int(raw["episodes"]),
+            [float(r) for r in raw["returns"]],
+            None if raw["successes"] is None else [bool(s) for s in raw["successes"]],
+            int(raw["decisions"]),
+            float(raw["decision_seconds"]),
+            raw.get("action_digests"),
+            None if rewards is None else [np.asarray(r, dtype=np.float32) for r in rewards],
+        )
+
+    @classmethod
+    def concatenate(cls, name: str, parts: Sequence[EvalResult]) -> EvalResult:
+        """Blocks of consecutive episodes, in episode order, as one result; decision time adds up."""
+        first = parts[0]
+        return cls(
+            name,
+            first.task,
+            first.dataset_id,
+            sum(p.episodes for p in parts),
+            [r for p in parts for r in p.returns],
+            _joined([p.successes for p in parts]),
+            sum(p.decisions for p in parts),
+            sum(p.decision_seconds for p in parts),
+            _joined([p.action_digests for p in parts]),
+            _joined([p.rewards for p in parts]),
+        )
 
     def summary(self, scores: np.ndarray | None) -> dict[str, Any]:
         out: dict[str, Any] = {
@@ -238,6 +292,65 @@ def _stack(observations: list[Any]) -> Any:
     if isinstance(first, dict):
         return {key: _stack([o[key] for o in observations]) for key in first}
     return np.stack([np.asarray(o) for o in observations])
+
+
+def _joined(lists: Sequence[list[T] | None]) -> list[T] | None:
+    """The lists one after another, or None if any is None."""
+    if any(values is None for values in lists):
+        return None
+    return [v for values in lists for v in values]  # type: ignore[union-attr]
+
+
+def episode_blocks(episodes: int, n_blocks: int) -> list[tuple[int, int]]:
+    """(first episode, count) of ``n_blocks`` near-equal contiguous blocks; empty blocks dropped."""
+    if episodes < 1 or n_blocks < 1:
+        raise ValueError(f"episodes and the number of blocks must be >= 1, got {episodes} and {n_blocks}")
+    base, extra = divmod(episodes, n_blocks)
+    blocks, start = [], 0
+    for block in range(n_blocks):
+        count = base + (1 if block < extra else 0)
+        if count:
+            blocks.append((start, count))
+        start += count
+    return blocks
+
+
+def evaluate_resumable(
+    model: Any,
+    task: str,
+    episodes: int,
+    n_envs: int,
+    seed: int,
+    folder: Path,
+    settings: dict[str, Any],
+    block_size: int = 10,
+    name: str = "model",
+) -> EvalResult:
+    """A deterministic :func:`evaluate` played in blocks of ``block_size`` episodes, each saved to
+    ``folder`` when done, so that an interrupted evaluation continues with its next block.
+
+    Episode i depends on its seed alone, so the blocks together are the single run's episodes.
+    ``settings`` (the model file, its sampler settings, ...) are recorded in the folder; a folder
+    holding blocks of other settings is refused.
+    """
+    folder.mkdir(parents=True, exist_ok=True)
+    recorded = folder / "settings.json"
+    wanted = {"task": task, "seed": seed, **settings}
+    if recorded.is_file() and json.loads(recorded.read_text()) != wanted:
+        raise ValueError(f"{folder} holds evaluation blocks of other settings; remove it or use another folder")
+    recorded.write_text(json.dumps(wanted, indent=2, sort_keys=True, default=str))
+    parts = []
+    for first, count in episode_blocks(episodes, max(1, -(-episodes // block_size))):
+        path = folder / f"episodes-{first}-{count}.json"
+        if path.is_file():
+            parts.append(EvalResult.from_json(json.loads(path.read_text())))
+            continue
+        part = evaluate(model, task, count, min(n_envs, count), seed + first, True, name=name)
+        tmp = path.with_suffix(".json.tmp")
+        tmp.write_text(json.dumps(part.to_json()))
+        os.replace(tmp, path)
+        parts.append(part)
+    return EvalResult.concatenate(name, parts)
 
 
 def evaluation_row(model: Any, result: EvalResult, seed: int, n_envs: int, deterministic: bool) -> dict[str, Any]:

@@ -143,3 +143,26 @@ def test_a_maze2d_evaluation_reports_the_papers_metric_beside_ours(tiny_maze_mod
         and f"{summary['paper_score']:.1f}" in table
         and "Neither column is a D4RL result unless" in table
     )
+
+
+def test_a_resumable_evaluation_continues_its_blocks_and_equals_one_run(tmp_path: Any) -> None:
+    from habi_zoo.evaluation import evaluate_resumable
+
+    model = HI.load("hi-maze2d-umaze")
+    whole = evaluate(model, "maze2d-umaze", 7, 3, 5, True)
+    settings = {"model": "hi-maze2d-umaze", "sampler": model._sampler_settings()}
+    folder = tmp_path / "blocks"
+    first = evaluate_resumable(model, "maze2d-umaze", 7, 3, 5, folder, settings, block_size=3)
+    assert sorted(p.name for p in folder.glob("episodes-*.json")) == [
+        "episodes-0-3.json",
+        "episodes-3-2.json",
+        "episodes-5-2.json",
+    ]
+    assert first.action_digests == whole.action_digests and first.returns == whole.returns
+    kept = (folder / "episodes-0-3.json").stat().st_mtime_ns
+    (folder / "episodes-5-2.json").unlink()  # interrupted before its last block
+    again = evaluate_resumable(model, "maze2d-umaze", 7, 3, 5, folder, settings, block_size=3)
+    assert again.action_digests == whole.action_digests and again.decisions == whole.decisions
+    assert (folder / "episodes-0-3.json").stat().st_mtime_ns == kept  # a finished block is not replayed
+    with pytest.raises(ValueError, match="other settings"):
+        evaluate_resumable(model, "maze2d-umaze", 7, 3, 5, folder, settings | {"sampler": {}}, block_size=3)

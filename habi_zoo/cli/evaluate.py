@@ -15,8 +15,8 @@ from habi_zoo.common.checkpoint import CheckpointError
 from habi_zoo.common.ray_runtime import RayNotInstalledError
 from habi_zoo.data.tasks import UnknownTaskError, get_task
 from habi_zoo.distributed.evaluation import distributed_evaluate
-from habi_zoo.evaluation import evaluate, evaluation_row
-from habi_zoo.registry import RegistryError
+from habi_zoo.evaluation import evaluate, evaluate_resumable, evaluation_row
+from habi_zoo.registry import RegistryError, resolve, sha256_file
 from habi_zoo.runs.folders import newest_finished_model
 
 
@@ -42,6 +42,12 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--ray", action="store_true", help="split the episodes over the workers of a local Ray")
     parser.add_argument("--address", help="split the episodes over the Ray cluster at this address")
     parser.add_argument("--shards", type=int, help="with Ray: episode blocks (default: the cluster's CPUs)")
+    parser.add_argument(
+        "--resume-dir",
+        type=Path,
+        help="save each block of 10 episodes under this folder as it finishes; a rerun continues where an "
+        "interrupted one stopped (deterministic mode, one process)",
+    )
     parser.add_argument("--no-progress", action="store_true")
     return parser
 
@@ -58,9 +64,13 @@ def evaluate_models(
     use_ray: bool = False,
     shards: int | None = None,
     sampler: dict[str, Any] | None = None,
+    resume_dir: Path | None = None,
 ) -> list[dict[str, Any]]:
     """One summary row per model. With ``use_ray`` (a local Ray) or ``ray_address`` the episodes are
-    split over Ray workers; each episode is the single process's."""
+    split over Ray workers; each episode is the single process's. With ``resume_dir`` (deterministic,
+    no Ray) each block of episodes is saved as it finishes (:func:`~habi_zoo.evaluation.evaluate_resumable`)."""
+    if resume_dir is not None and (not deterministic or use_ray or ray_address):
+        raise ValueError("--resume-dir plays deterministic episodes in one process: drop --stochastic and Ray")
 
     rows = []
     for name in names:
@@ -73,6 +83,11 @@ def evaluate_models(
             result = distributed_evaluate(
                 str(name), task, episodes, seed, deterministic, n_envs, shards, overrides, ray_address
             )
+        elif resume_dir is not None:
+            path = resolve(name)
+            settings = {"model": str(path), "sha256": sha256_file(path), "sampler": model._sampler_settings()}
+            folder = resume_dir / f"{Path(name).stem}-{settings['sha256'][:12]}-seed{seed}"
+            result = evaluate_resumable(model, task, episodes, n_envs, seed, folder, settings, name=str(name))
         else:
             result = evaluate(model, task, episodes, n_envs, seed, deterministic, name=str(name), progress=progress)
         rows.append(evaluation_row(model, result, seed, n_envs, deterministic))
@@ -134,6 +149,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             use_ray=args.ray,
             shards=args.shards,
             sampler=parse_overrides(args.sampler),
+            resume_dir=args.resume_dir,
         )
     except (RegistryError, CheckpointError, UnknownTaskError, ValueError, RayNotInstalledError) as exc:
         print(f"error: {exc}", file=sys.stderr)

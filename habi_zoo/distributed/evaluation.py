@@ -8,26 +8,11 @@ from __future__ import annotations
 
 from typing import Any
 
-import numpy as np
 import torch
 
 from habi_zoo.algos import load_model
 from habi_zoo.common.ray_runtime import connect
-from habi_zoo.evaluation import EvalResult, evaluate
-
-
-def episode_blocks(episodes: int, n_shards: int) -> list[tuple[int, int]]:
-    """(first episode, count) of ``n_shards`` near-equal contiguous blocks; empty blocks dropped."""
-    if episodes < 1 or n_shards < 1:
-        raise ValueError(f"episodes and n_shards must be >= 1, got {episodes} and {n_shards}")
-    base, extra = divmod(episodes, n_shards)
-    blocks, start = [], 0
-    for shard in range(n_shards):
-        count = base + (1 if shard < extra else 0)
-        if count:
-            blocks.append((start, count))
-        start += count
-    return blocks
+from habi_zoo.evaluation import EvalResult, episode_blocks, evaluate
 
 
 def _evaluate_block(
@@ -37,16 +22,7 @@ def _evaluate_block(
 
     torch.set_num_threads(1)
     model = load_model(name, **overrides)
-    result = evaluate(model, task, count, n_envs, seed + first, deterministic, name=name)
-    return {
-        "returns": result.returns,
-        "successes": result.successes,
-        "decisions": result.decisions,
-        "seconds": result.decision_seconds,
-        "digests": result.action_digests,
-        "rewards": [r.tolist() for r in result.rewards or []],
-        "dataset_id": result.dataset_id,
-    }
+    return evaluate(model, task, count, n_envs, seed + first, deterministic, name=name).to_json()
 
 
 def distributed_evaluate(
@@ -75,18 +51,4 @@ def distributed_evaluate(
     parts = ray.get(
         [remote.remote(name, overrides, task, first, count, n_envs, seed, deterministic) for first, count in blocks]
     )
-    returns = [r for part in parts for r in part["returns"]]
-    has_success = all(part["successes"] is not None for part in parts)
-    successes = [bool(s) for part in parts for s in part["successes"]] if has_success else None
-    return EvalResult(
-        name,
-        task,
-        parts[0]["dataset_id"],
-        episodes,
-        returns,
-        successes,
-        sum(part["decisions"] for part in parts),
-        sum(part["seconds"] for part in parts),
-        [d for part in parts for d in part["digests"]],
-        [np.asarray(r, dtype=np.float32) for part in parts for r in part["rewards"]],
-    )
+    return EvalResult.concatenate(name, [EvalResult.from_json(part) for part in parts])

@@ -42,8 +42,8 @@ import yaml
 from habi_zoo.algos import ALGORITHM_NAMES, load_model
 from habi_zoo.common.checkpoint import CheckpointError
 from habi_zoo.data.tasks import get_task
-from habi_zoo.evaluation import evaluate, evaluation_row, registry_results
-from habi_zoo.registry import RegistryError, bundle, load_registry, resolve, zoo_folder
+from habi_zoo.evaluation import evaluate_resumable, evaluation_row, registry_results
+from habi_zoo.registry import RegistryError, bundle, load_registry, resolve, sha256_file, zoo_folder
 from habi_zoo.runs.bundling import bundle_for_inference
 from habi_zoo.runs.folders import latest_checkpoint, run_dirs
 from habi_zoo.runs.train import TrainRequest, train
@@ -263,10 +263,15 @@ def _current_model(campaign: Campaign, run: CampaignRun) -> Path | None:
     return resolve(start) if start is not None else None
 
 
-def _evaluate(model_path: Path, run: CampaignRun, rule: dict[str, Any], episodes: int) -> dict[str, Any]:
+def _evaluate(
+    campaign: Campaign, model_path: Path, run: CampaignRun, rule: dict[str, Any], episodes: int
+) -> dict[str, Any]:
+    """Episodes 0..episodes-1 of the model under ``rule``, in blocks that survive a kill."""
     model = load_model(str(model_path), **rule)
     n_envs = min(run.eval_envs, episodes)
-    result = evaluate(model, run.task, episodes, n_envs, 0, True, name=str(model_path))
+    settings = {"model": str(model_path), "sha256": sha256_file(model_path), "sampler": model._sampler_settings()}
+    folder = campaign.log_folder / "evals" / f"{run.name}-{settings['sha256'][:12]}-{episodes}"
+    result = evaluate_resumable(model, run.task, episodes, n_envs, 0, folder, settings, name=str(model_path))
     return evaluation_row(model, result, seed=0, n_envs=n_envs, deterministic=True)
 
 
@@ -282,7 +287,7 @@ def _record_point(
         if rule_name in done:
             continue
         try:
-            row = _evaluate(model_path, run, rule, run.eval_episodes)
+            row = _evaluate(campaign, model_path, run, rule, run.eval_episodes)
         except CheckpointError as exc:  # e.g. the online actor of an inference-only bundled file
             report(f"{run.name} step {step} [{rule_name}]: not evaluated: {exc}")
             continue
@@ -349,7 +354,7 @@ def _finish(
     model = load_model(str(_current_model(campaign, run)), **run.rules.get(rule_name, {}))
     candidate_file = campaign.log_folder / "candidates" / f"{run.name}-step{step}-{rule_name}.zip"
     model.save(candidate_file, inference_only=True)  # the rule becomes the file's own inference settings
-    row = _evaluate(candidate_file, run, {}, run.final_episodes)
+    row = _evaluate(campaign, candidate_file, run, {}, run.final_episodes)
     outcome: dict[str, Any] = {"run": asdict(run), "step": step, "reason": reason, "rule": rule_name, "final": row}
     entry = load_registry().get(run.name)
     incumbent = entry.results if entry is not None and entry.status == "bundled" else None
@@ -383,8 +388,7 @@ def _habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None
         )
     )
     habit_model = load_model(str(final))
-    result = evaluate(habit_model, run.task, run.final_episodes, run.eval_envs, 0, True, name=str(final))
-    row = evaluation_row(habit_model, result, seed=0, n_envs=run.eval_envs, deterministic=True)
+    row = _evaluate(campaign, final, run, {}, run.final_episodes)
     name = f"hi-{run.task}"
     try:
         entry = load_registry()[name]

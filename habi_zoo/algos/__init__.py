@@ -55,7 +55,7 @@ def load_model(
     """
     path = resolve(name_or_path)
     held = read_header(path).algorithm
-    if held.lower() not in algorithms_allowed:
+    if algorithm_key(held) not in algorithms_allowed:
         wanted = " or ".join(a.upper() for a in algorithms_allowed)
         raise ValueError(f"{path} holds a {held!r} model; expected {wanted}")
     return algorithm_class(held).load(path, **kwargs)

@@ -32,6 +32,7 @@ from stable_baselines3.common.callbacks import (
 from stable_baselines3.common.type_aliases import MaybeCallback
 from torch import nn
 
+from habi_zoo.algos import algorithm_key
 from habi_zoo.algos.hyperparams import load_hyperparams, split_zoo_keys
 from habi_zoo.algos.observations import ObservationAdapter
 from habi_zoo.common.checkpoint import (
@@ -160,8 +161,9 @@ class OfflineAlgorithm(BaseAlgorithm):
 
         ``profile="paper"`` gives the published values, ``"cpu"`` the overrides that fit a 2-core CPU.
         """
-
-        kwargs, zoo = split_zoo_keys(load_hyperparams(cls.algorithm_name.lower(), task, cls.config_class, profile))
+        kwargs, zoo = split_zoo_keys(
+            load_hyperparams(algorithm_key(cls.algorithm_name), task, cls.config_class, profile)
+        )
         return kwargs, int(zoo["n_timesteps"])
 
     # ---- data -------------------------------------------------------------------------------
@@ -532,7 +534,7 @@ class OfflineAlgorithm(BaseAlgorithm):
         revision; :func:`habi_zoo.registry.resolve`). ``sampler_overrides`` change inference settings.
         """
 
-        path = resolve(path, algo=cls.algorithm_name.lower())
+        path = resolve(path, algo=algorithm_key(cls.algorithm_name))
         config, tensors = read_checkpoint(path, device="cpu", expected_algorithm=cls.algorithm_name)
         header = CheckpointHeader.from_json(config, str(path))
         try:

@@ -1746,6 +1746,20 @@ checkpoints:
       dataset_id: habi-zoo/kitchen/mixed-scripted-v0
       note: CPU budget (2% of the paper's steps), habitized from dv-kitchen-mixed-scripted; evaluated with habi-zoo eval --episodes
         100 --n-envs 10 on habi-zoo/kitchen/mixed-scripted-v0 (scripted demonstrations, not D4RL's)
+  hi-dql-kitchen-partial-scripted:
+    algo: hi
+    task: kitchen-partial-scripted
+    status: not_trained
+    dataset_id: habi-zoo/kitchen/partial-scripted-v0
+    teacher: dql-kitchen-partial-scripted
+    reason: the habit of the DQL kitchen teacher is trained by campaigns/planners.yml once its teacher improves
+  hi-dql-kitchen-mixed-scripted:
+    algo: hi
+    task: kitchen-mixed-scripted
+    status: not_trained
+    dataset_id: habi-zoo/kitchen/mixed-scripted-v0
+    teacher: dql-kitchen-mixed-scripted
+    reason: the habit of the DQL kitchen teacher is trained by campaigns/planners.yml once its teacher improves
   hi-antmaze-medium-play:
     algo: hi
     task: antmaze-medium-play

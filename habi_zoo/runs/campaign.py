@@ -133,6 +133,9 @@ def load_campaign(
         runs.append(run)
     if len({r.name for r in runs}) != len(runs):
         raise ValueError(f"{path}: a campaign trains each algo and task once")
+    for run in runs:
+        if run.habit is not None:
+            habit_entry(run)  # a habit needs its registry entry: found now, not after the teacher's training
     name = str(raw.get("name") or path.stem)
     folder = log_folder or Path(raw.get("log_folder") or Path("logs") / "campaigns" / name)
     return Campaign(name, tuple(runs), folder, curves_dir or zoo_folder() / "curves")
@@ -372,6 +375,14 @@ def _finish(
     return outcome
 
 
+def habit_entry(run: CampaignRun) -> str:
+    """The registry name of the habit of ``run``'s teacher (``hi-hopper-medium``, ``hi-dql-maze2d-umaze``)."""
+    names = [n for n, e in load_registry().items() if e.algo == "hi" and e.task == run.task and e.teacher == run.name]
+    if len(names) != 1:
+        raise RegistryError(f"the registry has {len(names)} HI entries with teacher {run.name!r}; it needs one")
+    return names[0]
+
+
 def _habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None]) -> dict[str, Any]:
     """Train HI from the newly bundled teacher; bundle it when it beats the bundled habit."""
     habit = dict(run.habit or {})
@@ -389,11 +400,8 @@ def _habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None
     )
     habit_model = load_model(str(final))
     row = _evaluate(campaign, final, run, {}, run.final_episodes)
-    name = f"hi-{run.task}"
-    try:
-        entry = load_registry()[name]
-    except KeyError:
-        raise RegistryError(f"{name!r} is not in the registry") from None
+    name = habit_entry(run)
+    entry = load_registry()[name]
     bundled = beats(row, entry.results if entry.status == "bundled" else None)
     if bundled:
         budget = {"gradient_steps": habit_model.num_timesteps, "teacher": run.name, "machine": machine()}

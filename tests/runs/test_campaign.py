@@ -153,3 +153,13 @@ def test_a_campaign_file_with_a_typo_is_refused(tmp_path: Path) -> None:
     spec.write_text(yaml.safe_dump({"runs": [{"algo": "ppo", "task": "maze2d-umaze", "step_cap": 10}]}))
     with pytest.raises(ValueError, match="choose from dql, dv, hi"):
         load_campaign(spec)
+
+
+@pytest.mark.parametrize("name", ["locomotion", "planners"])
+def test_the_shipped_campaigns_load_with_a_registry_entry_for_every_habit(name: str) -> None:
+    from habi_zoo.runs.campaign import habit_entry
+
+    campaign = load_campaign(Path(__file__).parents[2] / "campaigns" / f"{name}.yml")
+    assert campaign.runs and all(run.target is not None for run in campaign.runs)
+    habits = [habit_entry(run) for run in campaign.runs if run.habit is not None]
+    assert len(habits) == len(campaign.runs) and all(h.startswith("hi-") for h in habits)

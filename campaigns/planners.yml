@@ -1,0 +1,33 @@
+# habi-zoo campaign: the maze and scripted-kitchen teachers (DV, DQL) trained long, then habitized
+# (issue 25). Medium first: its curve was still rising at 40,000 DV steps.
+#   habi-zoo campaign run campaigns/planners.yml --jobs 2
+# Scores are normalized on the regenerated datasets' own references (summed reward; the paper's
+# metric is recorded beside it in every curve point).
+name: planners
+log_folder: logs/campaigns/planners
+defaults:
+  eval_episodes: 20
+  final_episodes: 100
+  eval_envs: 10
+  plateau_evals: 3
+  habit: {n_timesteps: 20000}
+runs:
+  - {algo: dv, task: maze2d-medium, step_cap: 100000, eval_every: 10000, min_steps: 50000, target: 80}
+  - {algo: dv, task: maze2d-large, step_cap: 100000, eval_every: 10000, min_steps: 50000, target: 80}
+  - {algo: dv, task: maze2d-umaze, step_cap: 100000, eval_every: 10000, min_steps: 50000, target: 80}
+  - {algo: dv, task: kitchen-partial-scripted, step_cap: 100000, eval_every: 10000, min_steps: 50000, target: 50}
+  - {algo: dv, task: kitchen-mixed-scripted, step_cap: 100000, eval_every: 10000, min_steps: 50000, target: 50}
+  - &dql_maze
+    algo: dql
+    task: maze2d-medium
+    step_cap: 200000
+    eval_every: 25000
+    min_steps: 100000
+    target: 60
+    rules:
+      ema-argmax: {inference_actor: ema, selection: argmax}
+      online-softmax: {inference_actor: online, selection: softmax}
+  - {<<: *dql_maze, task: maze2d-large}
+  - {<<: *dql_maze, task: maze2d-umaze}
+  - {<<: *dql_maze, task: kitchen-partial-scripted, target: 50}
+  - {<<: *dql_maze, task: kitchen-mixed-scripted, target: 50}

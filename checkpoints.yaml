@@ -770,15 +770,20 @@ checkpoints:
       eval_sampling_steps: 10
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread, two or three jobs at once
     results:
-      normalized_score: 9.66
-      normalized_score_se: 3.154
-      mean_return: 47.14
-      return_se: 14.47
-      success_rate: 0.21
+      normalized_score: 10.249
+      normalized_score_se: 2.394
+      paper_score: 58.932
+      paper_score_se: 10.17
+      paper_metric: steps after the first arrival, on D4RL maze2d-large-v1's references
+      mean_return: 49.84
+      return_se: 10.985
+      success_rate: 0.28
       episodes: 100
-      decisions_per_second: 52.0
+      decisions_per_second: 14.5
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 10
         sampling_steps: 10

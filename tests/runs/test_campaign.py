@@ -163,3 +163,22 @@ def test_the_shipped_campaigns_load_with_a_registry_entry_for_every_habit(name: 
     assert campaign.runs and all(run.target is not None for run in campaign.runs)
     habits = [habit_entry(run) for run in campaign.runs if run.habit is not None]
     assert len(habits) == len(campaign.runs) and all(h.startswith("hi-") for h in habits)
+
+
+def test_plot_draws_one_curve_per_run_with_points(tmp_path: Path) -> None:
+    from habi_zoo.runs.campaign import append_point, curve_path, plot_curves
+
+    spec = _spec(tmp_path)
+    spec_data = yaml.safe_load(spec.read_text())
+    spec_data["runs"].append({"task": "maze2d-medium", "step_cap": 100, "eval_every": 50})
+    spec.write_text(yaml.safe_dump(spec_data))
+    campaign = load_campaign(spec, curves_dir=tmp_path / "curves")
+    with_points = campaign.runs[0]
+    for step, score in ((20000, 10.0), (20020, 12.5)):
+        append_point(
+            curve_path(campaign, with_points),
+            {"step": step, "rule": "default", "episodes": 2, "normalized_score": score, "normalized_score_se": 1.0},
+        )
+    assert [p["normalized_score"] for p in read_curve(curve_path(campaign, with_points))] == [10.0, 12.5]
+    [png] = plot_curves(campaign, tmp_path / "figures")
+    assert png.name == "curve-dql-maze2d-umaze.png" and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

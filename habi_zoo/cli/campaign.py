@@ -10,7 +10,7 @@ from pathlib import Path
 
 from habi_zoo.cli.train import USER_ERRORS
 from habi_zoo.distributed.campaign import run_campaign_on_ray
-from habi_zoo.runs.campaign import load_campaign, plot_curves, run_campaign, run_status
+from habi_zoo.runs.campaign import CampaignFailed, load_campaign, plot_curves, run_campaign, run_status
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -40,7 +40,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         else:
             for path in plot_curves(campaign, args.out):
                 print(f"wrote {path}")
-    except USER_ERRORS as exc:
+    except (*USER_ERRORS, CampaignFailed) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     return 0

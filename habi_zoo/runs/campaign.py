@@ -435,21 +435,45 @@ def run_status(campaign: Campaign, run: CampaignRun) -> dict[str, Any]:
     }
 
 
+class CampaignFailed(RuntimeError):
+    """Some runs failed (their errors are in the message); the others went on to their end."""
+
+
 def run_campaign(
     campaign: Campaign, jobs: int = 2, only: Sequence[str] = (), report: Callable[[str], None] = print
 ) -> list[dict[str, Any]]:
-    """Advance every run (or those named in ``only``), ``jobs`` at a time in worker processes."""
+    """Advance every run (or those named in ``only``), ``jobs`` at a time in worker processes.
+
+    A run that fails (e.g. its dataset is not on disk) is reported and the others go on; then
+    :class:`CampaignFailed` names every failure.
+    """
     selected = [r for r in campaign.runs if not only or r.name in only]
+    unknown = set(only) - {r.name for r in campaign.runs}
+    if unknown:
+        raise ValueError(f"--only names no run of the campaign: {', '.join(sorted(unknown))}")
+    outcomes, failures = [], []
+
+    def done(run: CampaignRun, outcome: Callable[[], dict[str, Any]]) -> None:
+        try:
+            result = outcome()
+        except Exception as exc:  # one run's failure must not stop the others
+            failures.append(f"{run.name}: {type(exc).__name__}: {exc}")
+            report(f"{run.name}: FAILED: {exc}")
+            return
+        report(f"{run.name}: done at step {result['step']} ({result['reason']})")
+        outcomes.append(result)
+
     if jobs <= 1:
-        return [advance(campaign, run, report) for run in selected]
-    context = multiprocessing.get_context("spawn")  # torch and MuJoCo do not survive fork well
-    with concurrent.futures.ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
-        futures = {pool.submit(advance, campaign, run): run for run in selected}
-        outcomes = []
-        for future in concurrent.futures.as_completed(futures):
-            outcome = future.result()
-            report(f"{futures[future].name}: done at step {outcome['step']} ({outcome['reason']})")
-            outcomes.append(outcome)
+        for run in selected:
+            done(run, lambda run=run: advance(campaign, run, report))  # type: ignore[misc]
+    else:
+        context = multiprocessing.get_context("spawn")  # torch and MuJoCo do not survive fork well
+        with concurrent.futures.ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
+            futures = {pool.submit(advance, campaign, run): run for run in selected}
+            for future in concurrent.futures.as_completed(futures):
+                done(futures[future], future.result)
+    if failures:
+        raise CampaignFailed("; ".join(failures))
     return outcomes
 
 

@@ -182,3 +182,26 @@ def test_plot_draws_one_curve_per_run_with_points(tmp_path: Path) -> None:
     assert [p["normalized_score"] for p in read_curve(curve_path(campaign, with_points))] == [10.0, 12.5]
     [png] = plot_curves(campaign, tmp_path / "figures")
     assert png.name == "curve-dql-maze2d-umaze.png" and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_a_failing_run_is_reported_and_the_others_go_on(empty_root: Path, tmp_path: Path) -> None:
+    import json
+
+    from habi_zoo.runs.campaign import CampaignFailed, outcome_path, run_campaign
+
+    spec = tmp_path / "c.yml"
+    runs = [
+        {"algo": "dql", "task": "kitchen-complete-scripted", "step_cap": 10, "eval_every": 5},  # no dataset here
+        {"algo": "dql", "task": "maze2d-umaze", "step_cap": 10, "eval_every": 5},
+    ]
+    spec.write_text(yaml.safe_dump({"log_folder": str(tmp_path / "logs"), "runs": runs}))
+    campaign = load_campaign(spec, curves_dir=tmp_path / "curves")
+    finished = outcome_path(campaign, campaign.runs[1])
+    finished.parent.mkdir(parents=True)
+    finished.write_text(json.dumps({"step": 10, "reason": "step cap 10 reached"}))
+    reports: list[str] = []
+    with pytest.raises(CampaignFailed, match="dql-kitchen-complete-scripted: DatasetNotFoundError"):
+        run_campaign(campaign, jobs=1, report=reports.append)
+    assert "dql-maze2d-umaze: done at step 10 (step cap 10 reached)" in reports
+    with pytest.raises(ValueError, match="--only names no run"):
+        run_campaign(campaign, jobs=1, only=["dql-hopper-medium"])

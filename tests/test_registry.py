@@ -72,7 +72,8 @@ def test_shipped_registry_has_every_algo_and_task() -> None:
     entries = load_registry(checkpoints_file())
     assert {f"{a}-{t}" for a in ("dql", "dv", "hi") for t in TASKS} <= set(entries)
     extra = sorted(n for n in entries if n.startswith("hi-dql-"))
-    assert extra == [f"hi-dql-maze2d-{m}" for m in ("large", "medium", "umaze")]
+    kitchens = [f"hi-dql-kitchen-{k}-scripted" for k in ("mixed", "partial")]  # campaigns/planners.yml
+    assert extra == [*kitchens, *(f"hi-dql-maze2d-{m}" for m in ("large", "medium", "umaze"))]
     assert entries["hi-maze2d-umaze"].teacher == "dv-maze2d-umaze"
     assert entries["hi-hopper-medium"].teacher == "dql-hopper-medium"
 

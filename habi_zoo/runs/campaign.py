@@ -40,7 +40,7 @@ import torch
 import yaml
 
 from habi_zoo.algos import ALGORITHM_NAMES, load_model
-from habi_zoo.common.checkpoint import CheckpointError
+from habi_zoo.common.checkpoint import CheckpointError, read_header
 from habi_zoo.data.tasks import get_task
 from habi_zoo.evaluation import evaluate_resumable, evaluation_row, registry_results
 from habi_zoo.registry import RegistryError, bundle, load_registry, resolve, sha256_file, zoo_folder
@@ -398,13 +398,12 @@ def _habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None
             progress=False,
         )
     )
-    habit_model = load_model(str(final))
     row = _evaluate(campaign, final, run, {}, run.final_episodes)
     name = habit_entry(run)
     entry = load_registry()[name]
     bundled = beats(row, entry.results if entry.status == "bundled" else None)
     if bundled:
-        budget = {"gradient_steps": habit_model.num_timesteps, "teacher": run.name, "machine": machine()}
+        budget = {"gradient_steps": read_header(final).num_timesteps, "teacher": run.name, "machine": machine()}
         bundle_for_inference(name, final, registry_results(row), budget)
     report(f"{name}: {row.get('normalized_score', float('nan')):.1f} ({'bundled' if bundled else 'not bundled'})")
     return {"final": row, "bundled": bundled}

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-import os
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -32,6 +31,7 @@ from tqdm.auto import tqdm
 
 from habi_zoo.data.minari_io import datasets_root, is_local, open_minari
 from habi_zoo.data.tasks import TASK_METADATA_KEY, TASKS
+from habi_zoo.datagen.experts import default_experts_dir, require_experts_dir
 from habi_zoo.datagen.sac_medium import (
     SacMediumRecipe,
     StoppedSac,
@@ -42,7 +42,6 @@ from habi_zoo.datagen.sac_medium import (
 from habi_zoo.datagen.staging import WORK_DIRNAME, StagedDataset
 
 LEVELS = ("medium", "medium-replay", "expert", "medium-expert")
-EXPERTS_ENV_VAR = "HABI_ZOO_EXPERTS_DIR"
 
 
 @dataclass(frozen=True)
@@ -123,24 +122,10 @@ def work_root() -> Path:
     return datasets_root() / WORK_DIRNAME
 
 
-def default_experts_dir() -> Path | None:
-    """``$HABI_ZOO_EXPERTS_DIR``, else ``shared/data/rl-trained-agents`` beside the checkout."""
-    env = os.environ.get(EXPERTS_ENV_VAR)
-    if env:
-        return Path(env)
-    guess = Path(__file__).resolve().parents[4] / "shared" / "data" / "rl-trained-agents"
-    return guess if guess.is_dir() else None
-
-
 def expert_path(env: str, experts_dir: Path | None) -> Path:
     """The TQC expert's zip for ``env``; a clear error when the experts folder is missing."""
     name = ENVS[env].expert_name
-    if experts_dir is None:
-        raise FileNotFoundError(
-            f"no experts folder: pass --experts-dir or set {EXPERTS_ENV_VAR} to a copy of "
-            "DLR-RM/rl-trained-agents (the folder holding tqc/<Env>-v3_1/)"
-        )
-    path = Path(experts_dir) / "tqc" / f"{name}_1" / f"{name}.zip"
+    path = require_experts_dir(experts_dir) / "tqc" / f"{name}_1" / f"{name}.zip"
     if not path.is_file():
         raise FileNotFoundError(f"TQC expert for {env} not found: expected {path}")
     return path

@@ -14,8 +14,8 @@ import pytest
 
 from habi_zoo.cli.datasets import main as datasets_main
 from habi_zoo.data.minari_io import is_local
+from habi_zoo.datagen.experts import EXPERTS_ENV_VAR
 from habi_zoo.datagen.locomotion import (
-    EXPERTS_ENV_VAR,
     LocomotionRecipe,
     dataset_id_for,
     generate_locomotion,

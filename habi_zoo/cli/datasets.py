@@ -15,6 +15,7 @@ from habi_zoo.data.minari_io import (
     list_local_ids,
 )
 from habi_zoo.data.tasks import TASKS, UnknownTaskError, get_task
+from habi_zoo.datagen.by_task import CannotGenerate, generation_lock, generator_family, kitchen_level
 from habi_zoo.datagen.kitchen import KitchenRecipe, generate_kitchen
 from habi_zoo.datagen.locomotion import LocomotionRecipe, generate_locomotion, parse_dataset_name
 from habi_zoo.datagen.pointmaze import PointMazeRecipe, generate_pointmaze
@@ -134,16 +135,21 @@ def _cmd_info(name: str, as_json: bool) -> int:
 
 
 def _cmd_generate(args: argparse.Namespace) -> int:
-    if parse_dataset_name(args.task) is not None:
-        return _cmd_generate_locomotion(args)
-    task = get_task(args.task)
-    if task.family == "kitchen" and task.regenerable:
-        return _cmd_generate_kitchen(args)
-    if task.family != "maze2d":
-        reason = task.data_status if not task.regenerable else "its generator is not part of this release yet"
-        print(f"error: cannot generate {task.name!r}: {reason}", file=sys.stderr)
+    try:
+        family = generator_family(args.task)
+    except CannotGenerate as exc:
+        print(f"error: {exc}", file=sys.stderr)
         return 2
+    with generation_lock(args.task):
+        if family == "locomotion":
+            return _cmd_generate_locomotion(args)
+        if family == "kitchen":
+            return _cmd_generate_kitchen(args)
+        return _cmd_generate_pointmaze(args)
 
+
+def _cmd_generate_pointmaze(args: argparse.Namespace) -> int:
+    task = get_task(args.task)
     remove_stale_staging()
     recipe = PointMazeRecipe(ref_episodes=args.ref_episodes)
     overrides = {k: v for k, v in (("steps", args.steps), ("seed", args.seed)) if v is not None}
@@ -156,7 +162,7 @@ def _cmd_generate(args: argparse.Namespace) -> int:
 def _cmd_generate_kitchen(args: argparse.Namespace) -> int:
     if args.steps is not None:
         raise ValueError("kitchen datasets are sized in episodes: use --episodes, not --steps")
-    level = args.task.removeprefix("kitchen-").removesuffix("-scripted")
+    level = kitchen_level(args.task)
     overrides = {
         key: value
         for key, value in (("episodes", args.episodes), ("seed", args.seed), ("noise_std", args.noise))

@@ -5,6 +5,8 @@ cap, a target score and the evaluation cadence, plus the habit to train from an 
 :func:`advance` moves one run as far as its stop rules allow and can be killed and called again
 at any time:
 
+- it trains on the task's dataset, generated first with its default recipe when none is on disk
+  (so a fresh machine needs only the repository and, for locomotion, the experts folder);
 - it continues the run's folder under the campaign's log folder (an exact ``--resume``); without
   one it starts from the bundled checkpoint (``--trained-agent``, its steps counted on), and
   without that from scratch;
@@ -42,6 +44,7 @@ import yaml
 from habi_zoo.algos import ALGORITHM_NAMES, load_model
 from habi_zoo.common.checkpoint import CheckpointError, read_header
 from habi_zoo.data.tasks import get_task
+from habi_zoo.datagen.by_task import ensure_dataset
 from habi_zoo.evaluation import evaluate_resumable, evaluation_row, registry_results
 from habi_zoo.registry import RegistryError, bundle, load_registry, resolve, sha256_file, zoo_folder
 from habi_zoo.runs.bundling import bundle_for_inference
@@ -313,6 +316,8 @@ def advance(campaign: Campaign, run: CampaignRun, report: Callable[[str], None] 
         finished: dict[str, Any] = json.loads(outcome_path(campaign, run).read_text())
         return finished
     step, seconds = _current_step(campaign, run), 0.0
+    dataset_id = ensure_dataset(run.task, progress=False)
+    report(f"{run.name}: step {step}, data {dataset_id}")
     while True:
         if step > 0:
             _record_point(campaign, run, step, seconds, report)

@@ -191,7 +191,7 @@ def test_a_failing_run_is_reported_and_the_others_go_on(empty_root: Path, tmp_pa
 
     spec = tmp_path / "c.yml"
     runs = [
-        {"algo": "dql", "task": "kitchen-complete-scripted", "step_cap": 10, "eval_every": 5},  # no dataset here
+        {"algo": "dql", "task": "kitchen-complete", "step_cap": 10, "eval_every": 5},  # no data to generate
         {"algo": "dql", "task": "maze2d-umaze", "step_cap": 10, "eval_every": 5},
     ]
     spec.write_text(yaml.safe_dump({"log_folder": str(tmp_path / "logs"), "runs": runs}))
@@ -200,7 +200,7 @@ def test_a_failing_run_is_reported_and_the_others_go_on(empty_root: Path, tmp_pa
     finished.parent.mkdir(parents=True)
     finished.write_text(json.dumps({"step": 10, "reason": "step cap 10 reached"}))
     reports: list[str] = []
-    with pytest.raises(CampaignFailed, match="dql-kitchen-complete-scripted: DatasetNotFoundError"):
+    with pytest.raises(CampaignFailed, match="dql-kitchen-complete: CannotGenerate: cannot generate"):
         run_campaign(campaign, jobs=1, report=reports.append)
     assert "dql-maze2d-umaze: done at step 10 (step cap 10 reached)" in reports
     with pytest.raises(ValueError, match="--only names no run"):

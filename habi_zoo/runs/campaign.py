@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import concurrent.futures
 import csv
+import hashlib
 import json
 import math
 import multiprocessing
@@ -276,7 +277,9 @@ def _evaluate(
     model = load_model(str(model_path), **rule)
     n_envs = min(run.eval_envs, episodes)
     settings = {"model": str(model_path), "sha256": sha256_file(model_path), "sampler": model._sampler_settings()}
-    folder = campaign.log_folder / "evals" / f"{run.name}-{settings['sha256'][:12]}-{episodes}"
+    # one folder per file and decision rule: the rules of a curve point share the file
+    key = hashlib.sha256(json.dumps(settings, sort_keys=True, default=str).encode()).hexdigest()[:12]
+    folder = campaign.log_folder / "evals" / f"{run.name}-{key}-{episodes}"
     result = evaluate_resumable(model, run.task, episodes, n_envs, 0, folder, settings, name=str(model_path))
     return evaluation_row(model, result, seed=0, n_envs=n_envs, deterministic=True)
 

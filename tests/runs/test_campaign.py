@@ -205,3 +205,16 @@ def test_a_failing_run_is_reported_and_the_others_go_on(empty_root: Path, tmp_pa
     assert "dql-maze2d-umaze: done at step 10 (step cap 10 reached)" in reports
     with pytest.raises(ValueError, match="--only names no run"):
         run_campaign(campaign, jobs=1, only=["dql-hopper-medium"])
+
+
+def test_the_rules_of_one_curve_point_are_evaluated_apart(tmp_path: Path) -> None:
+    from habi_zoo.runs.campaign import _record_point, curve_path
+
+    rules = {"argmax": {"selection": "argmax"}, "softmax": {"selection": "softmax"}}
+    campaign = load_campaign(_spec(tmp_path, rules=rules), curves_dir=tmp_path / "curves")
+    [run] = campaign.runs
+    reports: list[str] = []
+    _record_point(campaign, run, BUNDLED_STEPS, 0.0, reports.append)  # the bundled file, both rules
+    points = read_curve(curve_path(campaign, run))
+    assert [(p["step"], p["rule"]) for p in points] == [(BUNDLED_STEPS, "argmax"), (BUNDLED_STEPS, "softmax")]
+    assert len(list((campaign.log_folder / "evals").iterdir())) == 2

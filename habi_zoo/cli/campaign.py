@@ -47,10 +47,22 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def format_status(rows: Sequence[dict[str, object]]) -> str:
-    """Markdown: per run its steps (of the cap), its last score (best rule), its target, its state."""
-    lines = ["| run | steps | last score | target | state |", "|---|---|---|---|---|"]
+    """Markdown: per run its steps (of the cap), last and best scores (best rule), target, the paper's
+    score, the campaign's training hours and its state."""
+
+    def number(value: object) -> str:
+        return f"{value:g}" if isinstance(value, int | float) else "-"
+
+    lines = [
+        "| run | steps | last score | best score | target | paper | campaign training hours | state |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
     for r in rows:
         score = f"{r['last_score']:.1f} ({r['last_rule']})" if r["last_score"] is not None else "-"
-        target = f"{r['target']:g}" if r["target"] is not None else "-"
-        lines.append(f"| {r['run']} | {r['steps']:,} / {r['step_cap']:,} | {score} | {target} | {r['state']} |")
+        best = f"{r['best_score']:.1f}" if r["best_score"] is not None else "-"
+        hours = f"{r['train_hours']:.1f}"
+        lines.append(
+            f"| {r['run']} | {r['steps']:,} / {r['step_cap']:,} | {score} | {best} | {number(r['target'])} | "
+            f"{number(r['paper'])} | {hours} | {r['state']} |"
+        )
     return "\n".join(lines)

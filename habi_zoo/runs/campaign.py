@@ -421,12 +421,15 @@ def _habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None
 
 
 def run_status(campaign: Campaign, run: CampaignRun) -> dict[str, Any]:
-    """Steps, last curve point, target and state of one run, without training anything."""
+    """Steps, last and best curve points, target, paper's score, the curve's training hours (segments
+    trained by this campaign, one core each) and state of one run, without training anything."""
     runs = run_dirs(campaign.log_folder, run.algo, run.task)
     done = outcome_path(campaign, run).is_file()
     outcome = json.loads(outcome_path(campaign, run).read_text()) if done else None
-    curve = best_by_step(read_curve(curve_path(campaign, run)))
+    points = read_curve(curve_path(campaign, run))
+    curve = best_by_step(points)
     steps = _current_step(campaign, run)
+    train_seconds = sum(float(p.get("train_seconds") or 0.0) for p in points)
     if outcome is not None:
         state = f"done: {outcome['reason']}" + (" (bundled)" if outcome.get("bundled") else "")
     else:
@@ -437,7 +440,10 @@ def run_status(campaign: Campaign, run: CampaignRun) -> dict[str, Any]:
         "step_cap": run.step_cap,
         "last_score": curve[-1][1] if curve else None,
         "last_rule": curve[-1][2] if curve else None,
+        "best_score": max(c[1] for c in curve) if curve else None,
         "target": run.target,
+        "paper": run.paper,
+        "train_hours": train_seconds / 3600.0,
         "state": state,
     }
 

@@ -174,14 +174,22 @@ def test_plot_draws_one_curve_per_run_with_points(tmp_path: Path) -> None:
     spec.write_text(yaml.safe_dump(spec_data))
     campaign = load_campaign(spec, curves_dir=tmp_path / "curves")
     with_points = campaign.runs[0]
-    for step, score in ((20000, 10.0), (20020, 12.5)):
+    for step, score, seconds in ((20000, 10.0, 0.0), (20020, 12.5, 5400.0), (20040, 11.0, 1800.0)):
         append_point(
             curve_path(campaign, with_points),
-            {"step": step, "rule": "default", "episodes": 2, "normalized_score": score, "normalized_score_se": 1.0},
+            {"step": step, "rule": "default", "episodes": 2, "normalized_score": score, "train_seconds": seconds},
         )
-    assert [p["normalized_score"] for p in read_curve(curve_path(campaign, with_points))] == [10.0, 12.5]
+    assert [p["normalized_score"] for p in read_curve(curve_path(campaign, with_points))] == [10.0, 12.5, 11.0]
     [png] = plot_curves(campaign, tmp_path / "figures")
     assert png.name == "curve-dql-maze2d-umaze.png" and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+    from habi_zoo.cli.campaign import format_status
+    from habi_zoo.runs.campaign import run_status
+
+    status = run_status(campaign, with_points)
+    assert (status["last_score"], status["best_score"], status["train_hours"]) == (11.0, 12.5, 2.0)
+    table = format_status([status, run_status(campaign, campaign.runs[1])])
+    assert "| 11.0 (default) | 12.5 |" in table and "| 2.0 |" in table
 
 
 def test_a_failing_run_is_reported_and_the_others_go_on(empty_root: Path, tmp_path: Path) -> None:

@@ -20,18 +20,16 @@ import torch
 
 from habi_zoo.cli.evaluate import evaluate_models, format_table
 from habi_zoo.cli.zoo import eval_results
-from habi_zoo.evaluation import EPISODE_NOISE
+from habi_zoo.evaluation import EPISODE_NOISE, EVAL_VARIANTS
 from habi_zoo.registry import load_registry, record_results
 from habi_zoo.resources import resource_path
-
-VARIANTS = {"-n1": ({"n_candidates": 1}, True), "-stochastic": ({}, False)}
 
 
 def variant_of(stem: str, names: set[str]) -> tuple[str, dict[str, int], bool]:
     """(registry name, sampler overrides, deterministic) of the evaluation file ``stem``."""
     if stem in names:
         return stem, {}, True
-    for suffix, (overrides, deterministic) in VARIANTS.items():
+    for suffix, (overrides, deterministic) in EVAL_VARIANTS.items():
         if stem.endswith(suffix) and stem[: -len(suffix)] in names:
             return stem[: -len(suffix)], overrides, deterministic
     raise ValueError(f"zoo/evals/{stem}.json names no bundled checkpoint")

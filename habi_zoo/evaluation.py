@@ -87,6 +87,9 @@ def paper_scores(task: str, episode_rewards: list[Any]) -> np.ndarray | None:
 T = TypeVar("T")
 
 EPISODE_NOISE = "episode streams: NoiseStreams.for_episodes(seed + i)"
+EVAL_VARIANTS: dict[str, tuple[dict[str, Any], bool]] = {"-n1": ({"n_candidates": 1}, True), "-stochastic": ({}, False)}
+"""The evaluation records kept beside a bundled checkpoint's main one (``zoo/evals/<name>.json``):
+suffix -> (sampler overrides, deterministic). ``-n1``: one candidate; ``-stochastic``: sampled."""
 """How a deterministic evaluation draws its noise (recorded in every eval row)."""
 
 

@@ -46,7 +46,7 @@ from habi_zoo.algos import ALGORITHM_NAMES, load_model
 from habi_zoo.common.checkpoint import CheckpointError, read_header
 from habi_zoo.data.tasks import get_task
 from habi_zoo.datagen.by_task import ensure_dataset
-from habi_zoo.evaluation import evaluate_resumable, evaluation_row, registry_results
+from habi_zoo.evaluation import EVAL_VARIANTS, evaluate, evaluate_resumable, evaluation_row, registry_results
 from habi_zoo.registry import RegistryError, bundle, load_registry, resolve, sha256_file, zoo_folder
 from habi_zoo.runs.bundling import bundle_for_inference
 from habi_zoo.runs.folders import latest_checkpoint, run_dirs
@@ -284,6 +284,36 @@ def _evaluate(
     return evaluation_row(model, result, seed=0, n_envs=n_envs, deterministic=True)
 
 
+def _write_eval_records(
+    campaign: Campaign, run: CampaignRun, name: str, file: Path, row: dict[str, Any], report: Callable[[str], None]
+) -> None:
+    """``zoo/evals/<name>.json`` for a newly bundled file, and its variant records measured again on it
+    (their old numbers described the file it replaced)."""
+    evals = zoo_folder() / "evals"
+    evals.mkdir(parents=True, exist_ok=True)
+    _write_json(evals / f"{name}.json", [row | {"name": name}])
+    for suffix, (overrides, deterministic) in EVAL_VARIANTS.items():
+        path = evals / f"{name}{suffix}.json"
+        if not path.is_file():
+            continue
+        [old] = json.loads(path.read_text())
+        if deterministic:
+            variant = _evaluate(campaign, file, run, overrides, int(old["episodes"]))
+        else:
+            model = load_model(str(file), **overrides)
+            seed, n_envs = int(old.get("seed", 0)), int(old.get("n_envs", run.eval_envs))
+            result = evaluate(model, run.task, int(old["episodes"]), n_envs, seed, deterministic=False, name=name)
+            variant = evaluation_row(model, result, seed=seed, n_envs=n_envs, deterministic=False)
+        _write_json(path, [variant | {"name": name}])
+        report(f"{name}{suffix}: {variant.get('normalized_score', float('nan')):.1f} (re-recorded)")
+
+
+def _write_json(path: Path, data: Any) -> None:
+    tmp = path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(data, indent=2))
+    os.replace(tmp, path)
+
+
 def _record_point(
     campaign: Campaign, run: CampaignRun, step: int, seconds: float, report: Callable[[str], None]
 ) -> None:
@@ -376,6 +406,7 @@ def _finish(
         return outcome
     budget = {"gradient_steps": step, "profile": "cpu", "rule": rule_name, "machine": machine()}
     bundle(run.name, candidate_file, registry_results(row), budget)  # already inference-only
+    _write_eval_records(campaign, run, run.name, resolve(run.name), row, report)
     report(f"{run.name}: bundled at {row['normalized_score']:.1f} (was {incumbent and incumbent['normalized_score']})")
     outcome["bundled"] = True
     if run.habit is not None:
@@ -413,6 +444,7 @@ def _habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None
     if bundled:
         budget = {"gradient_steps": read_header(final).num_timesteps, "teacher": run.name, "machine": machine()}
         bundle_for_inference(name, final, registry_results(row), budget)
+        _write_eval_records(campaign, run, name, resolve(name), row, report)
     report(f"{name}: {row.get('normalized_score', float('nan')):.1f} ({'bundled' if bundled else 'not bundled'})")
     return {"final": row, "bundled": bundled}
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import signal
@@ -66,6 +67,10 @@ def test_a_killed_campaign_restarts_where_it_stopped_and_bundles_a_better_checkp
     umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     registry = _registry(tmp_path, monkeypatch, bundled_score=-1000.0)  # any new checkpoint beats it
+    evals = tmp_path / "zoo" / "evals"
+    evals.mkdir(parents=True)
+    stale = {"name": "dql-maze2d-umaze", "episodes": 2, "seed": 0, "n_envs": 2, "normalized_score": -999.0}
+    (evals / "dql-maze2d-umaze-n1.json").write_text(json.dumps([stale]))  # the old file's one-candidate record
     spec = _spec(tmp_path)
     curves = tmp_path / "zoo" / "curves" / "dql-maze2d-umaze.csv"
     first = _campaign(tmp_path, spec)
@@ -88,6 +93,11 @@ def test_a_killed_campaign_restarts_where_it_stopped_and_bundles_a_better_checkp
     assert entry.sha256 == sha256_file(tmp_path / "zoo" / "dql-maze2d-umaze.zip")  # bundled beside the copy
     assert entry.budget is not None and entry.budget["gradient_steps"] == BUNDLED_STEPS + 60
     assert entry.results is not None and entry.results["episodes"] == 4
+    [main] = json.loads((evals / "dql-maze2d-umaze.json").read_text())
+    assert (main["name"], main["episodes"]) == ("dql-maze2d-umaze", 4)
+    assert main["normalized_score"] == pytest.approx(entry.results["normalized_score"], abs=1e-3)
+    [one] = json.loads((evals / "dql-maze2d-umaze-n1.json").read_text())
+    assert one["episodes"] == 2 and one["sampler"]["n_candidates"] == 1 and one["normalized_score"] != -999.0
     # a finished campaign does nothing more
     third = _campaign(tmp_path, spec)
     out, _ = third.communicate(timeout=300)
@@ -122,6 +132,7 @@ def test_without_its_run_folder_a_run_continues_the_bundled_checkpoint_and_keeps
     assert DQL.load(run / "dql-maze2d-umaze.zip").num_timesteps == BUNDLED_STEPS + 20
     assert "does not beat the bundled 1000.0" in out
     assert registry.read_text() == before and not (tmp_path / "zoo" / "dql-maze2d-umaze.zip").exists()
+    assert not (tmp_path / "zoo" / "evals").exists()  # nothing bundled, no record written
 
 
 def test_stop_rules_and_the_bundle_margin() -> None:
@@ -193,7 +204,6 @@ def test_plot_draws_one_curve_per_run_with_points(tmp_path: Path) -> None:
 
 
 def test_a_failing_run_is_reported_and_the_others_go_on(empty_root: Path, tmp_path: Path) -> None:
-    import json
 
     from habi_zoo.runs.campaign import CampaignFailed, outcome_path, run_campaign
 

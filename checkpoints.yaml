@@ -267,33 +267,28 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/halfcheetah/medium-v0
     file: dql-halfcheetah-medium.zip
-    sha256: e284022cac00f204721bf36cd773926d9413c51e3e510fe5114f620f48ca6209
+    sha256: c6d391db7f773d816959b85bc7849049efd17e1b1e2feba32559ab0b59756483
     bundled_path: zoo/dql-halfcheetah-medium.zip
     budget:
-      gradient_steps: 15000
+      gradient_steps: 45000
       paper_gradient_steps: 2000000
       profile: cpu
-      hidden_sizes:
-      - 256
-      - 256
-      - 256
-      batch_size: 256
-      eta: 1.0
-      seed: 0
-      train_wall_time_s: 8287
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
-      train_wall_time_note: its first 7,500 steps ran niced beside two other jobs; the resumed 7,500 took 511 s (14.7 steps/s)
+      rule: ema-argmax
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      train_wall_time_s: 4710
+      train_wall_time_note: from the run's TensorBoard wall times over three segments (15,000 steps before the campaign took
+        the run over), beside one to three other jobs
     results:
-      normalized_score: 49.005
-      normalized_score_se: 0.085
-      paper_score: 49.005
-      paper_score_se: 0.085
+      normalized_score: 53.614
+      normalized_score_se: 0.071
+      paper_score: 53.614
+      paper_score_se: 0.071
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 5803.869
-      return_se: 10.544
+      mean_return: 6376.11
+      return_se: 8.772
       success_rate: null
       episodes: 100
-      decisions_per_second: 361.5
+      decisions_per_second: 287.7
       seed: 0
       n_envs: 10
       deterministic: true
@@ -304,8 +299,6 @@ checkpoints:
         temperature: 1.0
         inference_actor: ema
       dataset_id: habi-zoo/halfcheetah/medium-v0
-      note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
-        on habi-zoo's regenerated halfcheetah-medium data (D4RL's procedure, not D4RL's files)
   dql-halfcheetah-medium-replay:
     algo: dql
     task: halfcheetah-medium-replay
@@ -1379,32 +1372,27 @@ checkpoints:
     dataset_id: habi-zoo/halfcheetah/medium-v0
     teacher: dql-halfcheetah-medium
     file: hi-halfcheetah-medium.zip
-    sha256: 505b71edc5ebe43173018c4a4b5b9772e38d521be4807ddc82471bed7e5aba66
+    sha256: 427e152423f4c202a2250ffc0508dee08f6c85cf9d6e484808f5b99e839d0912
     bundled_path: zoo/hi-halfcheetah-medium.zip
     budget:
       gradient_steps: 20000
       paper_gradient_steps: 1000000
       profile: cpu
-      labeled_states: 100000
-      teacher_candidates: 50
-      stored_candidates: 10
-      latent_dim: 256
-      hidden_size: 256
-      seed: 0
-      train_wall_time_s: 473
-      labeling_wall_time_s: 201
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      teacher: dql-halfcheetah-medium
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      train_wall_time_s: 792
+      train_wall_time_note: the 20,000 HI steps; labeling 100,000 states x 50 candidates came before, beside two other jobs
     results:
-      normalized_score: 48.917
-      normalized_score_se: 0.069
-      paper_score: 48.917
-      paper_score_se: 0.069
+      normalized_score: 52.879
+      normalized_score_se: 0.093
+      paper_score: 52.879
+      paper_score_se: 0.093
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 5792.983
-      return_se: 8.624
+      mean_return: 6284.813
+      return_se: 11.603
       success_rate: null
       episodes: 100
-      decisions_per_second: 9835.2
+      decisions_per_second: 7265.4
       seed: 0
       n_envs: 10
       deterministic: true
@@ -1413,8 +1401,6 @@ checkpoints:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/halfcheetah/medium-v0
-      note: habitized from dql-halfcheetah-medium; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes
-        100 --n-envs 10 on habi-zoo's regenerated halfcheetah-medium data
   hi-halfcheetah-medium-replay:
     algo: hi
     task: halfcheetah-medium-replay

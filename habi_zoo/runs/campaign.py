@@ -42,7 +42,8 @@ from typing import Any
 import torch
 import yaml
 
-from habi_zoo.algos import ALGORITHM_NAMES, load_model
+from habi_zoo.algos import ALGORITHM_NAMES, algorithm_class, load_model
+from habi_zoo.algos.hyperparams import load_hyperparams
 from habi_zoo.common.checkpoint import CheckpointError, read_header
 from habi_zoo.data.tasks import get_task
 from habi_zoo.datagen.by_task import ensure_dataset
@@ -390,7 +391,8 @@ def _finish(
     campaign: Campaign, run: CampaignRun, step: int, reason: str, report: Callable[[str], None]
 ) -> dict[str, Any]:
     """The final evaluation under the best rule, and bundling when it beats the bundled checkpoint."""
-    points = [p for p in read_curve(curve_path(campaign, run)) if p["step"] == step]
+    points_all = read_curve(curve_path(campaign, run))
+    points = [p for p in points_all if p["step"] == step]
     rule_name = max(points, key=lambda p: p["normalized_score"] or -math.inf)["rule"] if points else "default"
     model = load_model(str(_current_model(campaign, run)), **run.rules.get(rule_name, {}))
     candidate_file = campaign.log_folder / "candidates" / f"{run.name}-step{step}-{rule_name}.zip"
@@ -404,7 +406,8 @@ def _finish(
         report(f"{run.name}: {row.get('normalized_score', float('nan')):.1f} does not beat the bundled {shown}")
         outcome["bundled"] = False
         return outcome
-    budget = {"gradient_steps": step, "profile": "cpu", "rule": rule_name, "machine": machine()}
+    budget = _budget(run.algo, run.task, step, "cpu") | {"rule": rule_name}
+    budget["campaign_train_seconds"] = round(sum(float(p.get("train_seconds") or 0.0) for p in points_all), 1)
     bundle(run.name, candidate_file, registry_results(row), budget)  # already inference-only
     _write_eval_records(campaign, run, run.name, resolve(run.name), row, report)
     report(f"{run.name}: bundled at {row['normalized_score']:.1f} (was {incumbent and incumbent['normalized_score']})")
@@ -412,6 +415,12 @@ def _finish(
     if run.habit is not None:
         outcome["habit"] = _habitize(campaign, run, report)
     return outcome
+
+
+def _budget(algo: str, task: str, steps: int, profile: str) -> dict[str, Any]:
+    """What a bundled checkpoint cost: its gradient steps beside the paper profile's, and where."""
+    paper = load_hyperparams(algo, task, algorithm_class(algo).config_class, profile="paper").get("n_timesteps")
+    return {"gradient_steps": steps, "paper_gradient_steps": paper, "profile": profile, "machine": machine()}
 
 
 def habit_entry(run: CampaignRun) -> str:
@@ -426,6 +435,7 @@ def _habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None
     """Train HI from the newly bundled teacher; bundle it when it beats the bundled habit."""
     habit = dict(run.habit or {})
     teacher = str(resolve(run.name))
+    started = time.perf_counter()
     final = train(
         TrainRequest(
             "hi",
@@ -437,12 +447,14 @@ def _habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None
             progress=False,
         )
     )
+    seconds = time.perf_counter() - started
     row = _evaluate(campaign, final, run, {}, run.final_episodes)
     name = habit_entry(run)
     entry = load_registry()[name]
     bundled = beats(row, entry.results if entry.status == "bundled" else None)
     if bundled:
-        budget = {"gradient_steps": read_header(final).num_timesteps, "teacher": run.name, "machine": machine()}
+        budget = _budget("hi", run.task, read_header(final).num_timesteps, "cpu") | {"teacher": run.name}
+        budget["train_wall_time_s"] = round(seconds, 1)  # labeling included
         bundle_for_inference(name, final, registry_results(row), budget)
         _write_eval_records(campaign, run, name, resolve(name), row, report)
     report(f"{name}: {row.get('normalized_score', float('nan')):.1f} ({'bundled' if bundled else 'not bundled'})")

@@ -92,6 +92,7 @@ def test_a_killed_campaign_restarts_where_it_stopped_and_bundles_a_better_checkp
     entry = load_registry(registry)["dql-maze2d-umaze"]
     assert entry.sha256 == sha256_file(tmp_path / "zoo" / "dql-maze2d-umaze.zip")  # bundled beside the copy
     assert entry.budget is not None and entry.budget["gradient_steps"] == BUNDLED_STEPS + 60
+    assert entry.budget["paper_gradient_steps"] == 1_000_000 and entry.budget["campaign_train_seconds"] > 0
     assert entry.results is not None and entry.results["episodes"] == 4
     [main] = json.loads((evals / "dql-maze2d-umaze.json").read_text())
     assert (main["name"], main["episodes"]) == ("dql-maze2d-umaze", 4)

@@ -2,7 +2,8 @@
 
 Used by the notebooks (the Habi paper's Figure 5): for a state, many teacher candidates against
 many habit prior samples, their energy distance, and a baseline of the dataset's actions taken
-in the nearest dataset states.
+in the nearest dataset states. Also what makes a teacher's labels hard to habitize: how often its
+chosen plans reach the goal, and how much the labels of neighbouring states disagree.
 """
 
 from __future__ import annotations
@@ -49,3 +50,39 @@ def pca_projection(*samples: np.ndarray, dims: int = 2) -> list[np.ndarray]:
     _, _, vt = np.linalg.svd(stacked - centre, full_matrices=False)
     axes = vt[:dims].T
     return [(np.asarray(s, np.float64) - centre) @ axes for s in samples]
+
+
+def nearest_states(states: np.ndarray, queries: np.ndarray, k: int) -> np.ndarray:
+    """Rows (Q, k) of the ``k`` states (M, d) nearest to each query (Q, d), the query's own row
+    excluded when it is one of the states; Euclidean in the states' standardized coordinates."""
+    states, queries = np.asarray(states, np.float64), np.asarray(queries, np.float64)
+    mean, std = states.mean(axis=0), states.std(axis=0) + 1e-6
+    scaled, scaled_queries = (states - mean) / std, (queries - mean) / std
+    rows = np.empty((len(queries), k), dtype=np.int64)
+    for i, query in enumerate(scaled_queries):
+        distances = np.linalg.norm(scaled - query, axis=1)
+        distances[distances == 0.0] = np.inf  # the query itself
+        nearest = np.argpartition(distances, k)[:k]
+        rows[i] = nearest[np.argsort(distances[nearest])]
+    return rows
+
+
+def label_disagreement(actions: np.ndarray, groups: np.ndarray, rng: np.random.Generator) -> tuple[float, float]:
+    """Mean distance between the labels (N, act_dim) of states in the same group (G, m) of row indices,
+    and between random pairs of labels: near 0 against the baseline when neighbours agree."""
+    actions = np.asarray(actions, np.float64)
+    within = [
+        np.linalg.norm(actions[g[i]] - actions[g[j]])
+        for g in groups
+        for i in range(len(g))
+        for j in range(i + 1, len(g))
+    ]
+    left, right = rng.integers(0, len(actions), size=(2, max(len(within), 1)))
+    return float(np.mean(within)), float(np.linalg.norm(actions[left] - actions[right], axis=1).mean())
+
+
+def goal_reach_rate(plans: np.ndarray, goals: np.ndarray, xy: slice, radius: float) -> float:
+    """Fraction of plans (B, H, obs_dim) with a token whose ``xy`` coordinates come within ``radius``
+    of their goal (B, 2)."""
+    distances = np.linalg.norm(np.asarray(plans)[:, :, xy] - np.asarray(goals)[:, None, :], axis=-1)
+    return float((distances.min(axis=1) <= radius).mean())

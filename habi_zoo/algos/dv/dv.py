@@ -290,6 +290,18 @@ class DV(OfflineAlgorithm):
         out = self.obs_normalizer.unnormalize(plans.cpu().numpy())
         return out[0] if single else out
 
+    def best_plans(self, obs_batch: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """The plan the critic ranks first among ``n`` sampled ones, per flat observation: plans
+        (B, H, obs_dim) in observation units (token 0 is the observation) and their values (B,)."""
+        with torch.inference_mode():
+            normalized = self._teacher_batch(obs_batch)
+            plans = self._sample_plans(normalized, n, SharedStream(self._generator, normalized.shape[0]))
+            values = self._plan_values(plans)
+            best = values.argmax(dim=1)
+            rows = torch.arange(normalized.shape[0], device=normalized.device)
+            chosen, chosen_values = plans[rows, best], values[rows, best]
+        return self.obs_normalizer.unnormalize(chosen.cpu().numpy()), chosen_values.cpu().numpy()
+
     def propose(self, obs_batch: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
         """The teacher interface: flat observations (B, obs_dim) -> actions (B, n, act_dim) toward each
         of n sampled plans, in action units, and the plans' values (B, n)."""

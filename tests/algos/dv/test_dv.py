@@ -62,6 +62,18 @@ def test_plans_start_at_the_current_state(maze_dv: tuple[DV, DV, OfflineDataset]
     assert model.plan(_as_dict(data.observations[:3]), n_candidates=5).shape == (3, 5, 8, 6)
 
 
+def test_the_best_plan_is_the_critics_first_of_the_sampled_ones(maze_dv: tuple[DV, DV, OfflineDataset]) -> None:
+    model, _, data = maze_dv
+    obs = data.observations[:3].astype(np.float32)
+    model.set_random_seed(7)
+    plans, values = model.best_plans(obs, 5)
+    assert plans.shape == (3, 8, 6) and values.shape == (3,)
+    np.testing.assert_allclose(plans[:, 0], obs, atol=1e-4)
+    model.set_random_seed(7)
+    _, all_values = model.propose(obs, 5)  # the same plans: the same stream, in the same order
+    np.testing.assert_allclose(values, all_values.max(axis=1), rtol=1e-5, atol=1e-5)
+
+
 def test_critic_ranks_goal_reaching_windows_higher(maze_dv: tuple[DV, DV, OfflineDataset]) -> None:
     model, _, data = maze_dv
     windows = data.windows(8, 10, pad=True)

@@ -943,15 +943,20 @@ checkpoints:
       eval_sampling_steps: 10
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 1.5
-      normalized_score_se: 0.594
-      mean_return: 0.06
-      return_se: 0.024
+      normalized_score: 0.5
+      normalized_score_se: 0.35
+      paper_score: 0.5
+      paper_score_se: 0.35
+      paper_metric: sub-tasks done x 25
+      mean_return: 0.02
+      return_se: 0.014
       success_rate: null
       episodes: 100
-      decisions_per_second: 40.5
+      decisions_per_second: 10.7
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 10
         sampling_steps: 10

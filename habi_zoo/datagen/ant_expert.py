@@ -17,7 +17,7 @@ import gymnasium as gym
 import numpy as np
 from sb3_contrib import TRPO
 
-from habi_zoo.datagen.experts import require_experts_dir
+from habi_zoo.datagen.experts import require_experts_dir, zoo_custom_objects
 
 ANT_V3_OBS_DIM = 111
 ANT_STATE_DIM = 27
@@ -107,14 +107,7 @@ class AntExpert:
         self.normalize = load_obs_normalizer(folder / "Ant-v3" / "vecnormalize.pkl")
         obs_space = gym.spaces.Box(-np.inf, np.inf, (ANT_V3_OBS_DIM,), np.float64)
         act_space = gym.spaces.Box(-1.0, 1.0, (8,), np.float32)
-        # The zoo pickled -v3 gym spaces and lr schedules; replace them rather than unpickle them.
-        custom = {
-            "learning_rate": 0.0,
-            "lr_schedule": lambda _: 0.0,
-            "observation_space": obs_space,
-            "action_space": act_space,
-        }
-        self.model = TRPO.load(self.path, custom_objects=custom, device="cpu")
+        self.model = TRPO.load(self.path, custom_objects=zoo_custom_objects(obs_space, act_space), device="cpu")
 
     def __call__(self, state: np.ndarray) -> np.ndarray:
         """(27,) ant state -> (8,) deterministic action in [-1, 1], float32."""

@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
 
 EXPERTS_ENV_VAR = "HABI_ZOO_EXPERTS_DIR"
 
@@ -25,3 +28,14 @@ def require_experts_dir(experts_dir: Path | None) -> Path:
             "DLR-RM/rl-trained-agents (the folder holding tqc/<Env>-v3_1/ and trpo/Ant-v3_1/)"
         )
     return Path(experts_dir)
+
+
+def zoo_custom_objects(observation_space: gym.Space[Any], action_space: gym.Space[Any]) -> dict[str, Any]:
+    """``custom_objects`` for loading an rl-baselines3-zoo agent: the zoo pickled ``-v3`` gym spaces and
+    learning-rate schedules; these replace them rather than unpickle them."""
+    return {
+        "learning_rate": 0.0,
+        "lr_schedule": lambda _: 0.0,
+        "observation_space": observation_space,
+        "action_space": action_space,
+    }

@@ -31,7 +31,7 @@ from tqdm.auto import tqdm
 
 from habi_zoo.data.minari_io import datasets_root, is_local, open_minari
 from habi_zoo.data.tasks import TASK_METADATA_KEY, TASKS
-from habi_zoo.datagen.experts import default_experts_dir, require_experts_dir
+from habi_zoo.datagen.experts import default_experts_dir, require_experts_dir, zoo_custom_objects
 from habi_zoo.datagen.sac_medium import (
     SacMediumRecipe,
     StoppedSac,
@@ -137,12 +137,7 @@ def load_expert(env: str, experts_dir: Path | None) -> tuple[Any, Path]:
     path = expert_path(env, experts_dir)
     probe = gym.make(ENVS[env].env_id)
     # The zoo pickled -v3 gym spaces and lr schedules; replace them rather than unpickle them.
-    custom = {
-        "learning_rate": 0.0,
-        "lr_schedule": lambda _: 0.0,
-        "observation_space": probe.observation_space,
-        "action_space": probe.action_space,
-    }
+    custom = zoo_custom_objects(probe.observation_space, probe.action_space)
     model = TQC.load(path, custom_objects=custom, device="cpu")
     probe.close()
     return model, path

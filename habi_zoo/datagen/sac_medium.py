@@ -36,6 +36,8 @@ from stable_baselines3.common.buffers import ReplayBuffer
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
+from habi_zoo.common.files import atomic_write_text
+
 PROGRESS_FILE = "progress.json"
 MODEL_FILE = "sac_model.zip"
 BUFFER_FILE = "replay_buffer.pkl"
@@ -120,7 +122,7 @@ class SacProgress:
     """``{"step", "from", "to"}`` each time the run was resumed under other stop settings."""
 
     def save(self, folder: Path) -> None:
-        _atomic_write_text(folder / PROGRESS_FILE, json.dumps(asdict(self), indent=2))
+        atomic_write_text(folder / PROGRESS_FILE, json.dumps(asdict(self), indent=2))
 
     @classmethod
     def load(cls, folder: Path) -> SacProgress:
@@ -138,12 +140,6 @@ class StoppedSac:
 
 class SacDidNotReachTarget(RuntimeError):
     """The run used ``max_steps`` without an evaluation reaching ``stop_return``."""
-
-
-def _atomic_write_text(path: Path, text: str) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
 
 
 def evaluate_sampled(

@@ -27,6 +27,7 @@ import torch
 
 from habi_zoo.algos import algorithm_class, load_model
 from habi_zoo.algos.hyperparams import load_hyperparams, parse_overrides
+from habi_zoo.common.files import atomic_write_text
 from habi_zoo.common.ray_runtime import connect, job_resources
 from habi_zoo.evaluation import evaluate, model_scores, paper_scores
 from habi_zoo.runs.folders import final_model, remove_unconfigured_runs, run_dirs
@@ -78,12 +79,6 @@ def parse_seeds(text: str) -> list[int]:
 
 
 # ---- one job, run inside a Ray worker ------------------------------------------------------------
-
-
-def _atomic_write(path: Path, text: str) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
 
 
 def _train(
@@ -160,7 +155,7 @@ def run_job(job: SweepJob, folder: str, threads: int = 1) -> dict[str, Any]:
         "action_digests": result.action_digests,
         "attempts": attempts,
     } | result.summary(scores)
-    _atomic_write(root / "result.json", json.dumps(out, indent=2))
+    atomic_write_text(root / "result.json", json.dumps(out, indent=2))
     return out
 
 
@@ -196,7 +191,7 @@ def prepare_job_folder(root: Path, job: SweepJob) -> tuple[Path, dict[str, Any] 
                 "use another --name for the new sweep, or remove that folder"
             )
     else:
-        _atomic_write(spec_path, json.dumps(job.settings(), indent=2))
+        atomic_write_text(spec_path, json.dumps(job.settings(), indent=2))
     result_path = folder / "result.json"
     return folder, json.loads(result_path.read_text()) if result_path.is_file() else None
 

@@ -45,6 +45,7 @@ import yaml
 from habi_zoo.algos import ALGORITHM_NAMES, algorithm_class, load_model
 from habi_zoo.algos.hyperparams import load_hyperparams
 from habi_zoo.common.checkpoint import CheckpointError, read_header
+from habi_zoo.common.files import atomic_write_text
 from habi_zoo.data.tasks import get_task
 from habi_zoo.datagen.by_task import ensure_dataset
 from habi_zoo.evaluation import EVAL_VARIANTS, evaluate, evaluate_resumable, evaluation_row, registry_results
@@ -292,7 +293,7 @@ def _write_eval_records(
     (their old numbers described the file it replaced)."""
     evals = zoo_folder() / "evals"
     evals.mkdir(parents=True, exist_ok=True)
-    _write_json(evals / f"{name}.json", [row | {"name": name}])
+    atomic_write_text(evals / f"{name}.json", json.dumps([row | {"name": name}], indent=2))
     for suffix, (overrides, deterministic) in EVAL_VARIANTS.items():
         path = evals / f"{name}{suffix}.json"
         if not path.is_file():
@@ -305,14 +306,8 @@ def _write_eval_records(
             seed, n_envs = int(old.get("seed", 0)), int(old.get("n_envs", run.eval_envs))
             result = evaluate(model, run.task, int(old["episodes"]), n_envs, seed, deterministic=False, name=name)
             variant = evaluation_row(model, result, seed=seed, n_envs=n_envs, deterministic=False)
-        _write_json(path, [variant | {"name": name}])
+        atomic_write_text(path, json.dumps([variant | {"name": name}], indent=2))
         report(f"{name}{suffix}: {variant.get('normalized_score', float('nan')):.1f} (re-recorded)")
-
-
-def _write_json(path: Path, data: Any) -> None:
-    tmp = path.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(data, indent=2))
-    os.replace(tmp, path)
 
 
 def _record_point(

@@ -290,13 +290,18 @@ class DV(OfflineAlgorithm):
         out = self.obs_normalizer.unnormalize(plans.cpu().numpy())
         return out[0] if single else out
 
+    def _valued_plans(self, obs_batch: np.ndarray, n: int) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """Flat observations (B, obs_dim) -> normalized (B, obs_dim), n sampled plans (B, n, H, obs_dim)
+        from the model's own stream, and their values (B, n)."""
+        normalized = self._teacher_batch(obs_batch)
+        plans = self._sample_plans(normalized, n, SharedStream(self._generator, normalized.shape[0]))
+        return normalized, plans, self._plan_values(plans)
+
     def best_plans(self, obs_batch: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
         """The plan the critic ranks first among ``n`` sampled ones, per flat observation: plans
         (B, H, obs_dim) in observation units (token 0 is the observation) and their values (B,)."""
         with torch.inference_mode():
-            normalized = self._teacher_batch(obs_batch)
-            plans = self._sample_plans(normalized, n, SharedStream(self._generator, normalized.shape[0]))
-            values = self._plan_values(plans)
+            normalized, plans, values = self._valued_plans(obs_batch, n)
             best = values.argmax(dim=1)
             rows = torch.arange(normalized.shape[0], device=normalized.device)
             chosen, chosen_values = plans[rows, best], values[rows, best]
@@ -306,9 +311,7 @@ class DV(OfflineAlgorithm):
         """The teacher interface: flat observations (B, obs_dim) -> actions (B, n, act_dim) toward each
         of n sampled plans, in action units, and the plans' values (B, n)."""
         with torch.inference_mode():
-            normalized = self._teacher_batch(obs_batch)
-            plans = self._sample_plans(normalized, n, SharedStream(self._generator, normalized.shape[0]))
-            values = self._plan_values(plans)
+            normalized, plans, values = self._valued_plans(obs_batch, n)
             states = normalized.repeat_interleave(n, dim=0)
             actions = self._actions_towards(
                 states, plans[:, :, 1].reshape(-1, self.obs_dim), SharedStream(self._generator, states.shape[0])

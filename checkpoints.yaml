@@ -135,44 +135,35 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/hopper/medium-v0
     file: dql-hopper-medium.zip
-    sha256: 5e6efd703ba5b35c384ba72d6e49bb124ce23357a18767162b6738b3e16fbea0
+    sha256: 98dc51ebdb131491715950725dea8672ff55c26287a0e8cd83ee3ad511e33908
     bundled_path: zoo/dql-hopper-medium.zip
     budget:
-      gradient_steps: 15000
+      gradient_steps: 50000
       paper_gradient_steps: 2000000
       profile: cpu
-      hidden_sizes:
-      - 256
-      - 256
-      - 256
-      batch_size: 256
-      eta: 1.0
-      seed: 0
-      train_wall_time_s: 975
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      rule: ema-argmax
     results:
-      normalized_score: 39.026
-      normalized_score_se: 0.942
-      paper_score: 39.026
-      paper_score_se: 0.942
+      normalized_score: 50.161
+      normalized_score_se: 0.304
+      paper_score: 50.161
+      paper_score_se: 0.304
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 1249.859
-      return_se: 30.658
+      mean_return: 1612.254
+      return_se: 9.886
       success_rate: null
       episodes: 100
-      decisions_per_second: 403.0
+      decisions_per_second: 519.4
       seed: 0
       n_envs: 10
       deterministic: true
       noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 50
-        selection: softmax
+        selection: argmax
         temperature: 1.0
-        inference_actor: online
+        inference_actor: ema
       dataset_id: habi-zoo/hopper/medium-v0
-      note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
-        on habi-zoo's regenerated hopper-medium data (D4RL's procedure, not D4RL's files)
   dql-hopper-medium-replay:
     algo: dql
     task: hopper-medium-replay

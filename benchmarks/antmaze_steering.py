@@ -25,7 +25,8 @@ import gymnasium as gym
 import numpy as np
 
 from habi_zoo.datagen.ant_expert import AntExpert
-from habi_zoo.datagen.ant_steering import AntWaypointController, SteeredAnt, SteeringSettings, run_to_goal
+from habi_zoo.datagen.ant_route import run_to_goal
+from habi_zoo.datagen.ant_steering import AntWaypointController, SteeredAnt, SteeringSettings
 from habi_zoo.datagen.experts import default_experts_dir
 from habi_zoo.envs.make_env import make_env
 

@@ -1,4 +1,4 @@
-"""``habi-zoo datasets {list,info,generate,sample}``."""
+"""``habi-zoo datasets {list,info,generate,train-ant,sample}``."""
 
 from __future__ import annotations
 
@@ -16,8 +16,9 @@ from habi_zoo.data.minari_io import (
 )
 from habi_zoo.data.tasks import TASKS, UnknownTaskError, get_task
 from habi_zoo.datagen.by_task import CannotGenerate, generation_lock, generator_family, kitchen_level
+from habi_zoo.datagen.goal_ant import GoalAntRecipe, train_goal_ant
 from habi_zoo.datagen.kitchen import KitchenRecipe, generate_kitchen
-from habi_zoo.datagen.locomotion import LocomotionRecipe, generate_locomotion, parse_dataset_name
+from habi_zoo.datagen.locomotion import LocomotionRecipe, generate_locomotion, parse_dataset_name, work_root
 from habi_zoo.datagen.pointmaze import PointMazeRecipe, generate_pointmaze
 from habi_zoo.datagen.sample import collect_sample_dataset
 from habi_zoo.datagen.staging import remove_stale_staging
@@ -88,6 +89,23 @@ def build_parser() -> argparse.ArgumentParser:
     )
     gen.add_argument("--overwrite", action="store_true", help="replace an existing dataset once the new one is done")
     gen.add_argument("--no-progress", action="store_true", help="no progress bar")
+    ant = sub.add_parser(
+        "train-ant",
+        help="train (or resume) the goal-reaching SAC ant that antmaze data need (Minari's recipe, resumable)",
+    )
+    ant.add_argument("--gradient-steps", type=_positive_int, default=None, help="the run's cap (default 1M)")
+    ant.add_argument("--seed", type=int, default=0)
+    ant.add_argument("--n-envs", type=_positive_int, default=None, help="env steps per gradient step (default 16)")
+    ant.add_argument(
+        "--demo", action="store_true", help="play the first steps with the steered TRPO runner, not uniform noise"
+    )
+    ant.add_argument("--bc-steps", type=int, default=None, help="behaviour-cloning steps on the demonstrations")
+    ant.add_argument(
+        "--critic-warmup-steps", type=int, default=None, help="gradient steps, after cloning, of the critic alone"
+    )
+    ant.add_argument("--eval-every", type=_positive_int, default=None, help="gradient steps between evaluations")
+    ant.add_argument("--work-dir", default=None, help="folder of the run (default: the SAC runs' folder)")
+    ant.add_argument("--experts-dir", default=None, help="folder of DLR-RM/rl-trained-agents (for --demo)")
     sample = sub.add_parser(
         "sample",
         help="collect a small dataset in a task's real env with random actions "
@@ -203,6 +221,28 @@ def _cmd_generate_locomotion(args: argparse.Namespace) -> int:
     return _cmd_info(dataset_id, as_json=False)
 
 
+def _cmd_train_ant(args: argparse.Namespace) -> int:
+    overrides = {
+        key: value
+        for key, value in (
+            ("gradient_steps", args.gradient_steps),
+            ("n_envs", args.n_envs),
+            ("bc_steps", args.bc_steps),
+            ("critic_warmup_steps", args.critic_warmup_steps),
+            ("eval_every", args.eval_every),
+        )
+        if value is not None
+    }
+    recipe = GoalAntRecipe(seed=args.seed, demo_steps=args.demo, **overrides)
+    work_dir = Path(args.work_dir) if args.work_dir else work_root()
+    _, progress = train_goal_ant(recipe, work_dir, experts_dir=Path(args.experts_dir) if args.experts_dir else None)
+    steps = f"{progress.gradient_steps} gradient steps, {progress.env_steps} env steps"
+    print(f"{recipe.run_name()} in {work_dir}: {steps}")
+    for evaluation in progress.evaluations:
+        print(json.dumps(evaluation))
+    return 0
+
+
 def _cmd_sample(args: argparse.Namespace) -> int:
     dataset_id = collect_sample_dataset(args.task, args.steps, seed=args.seed, dataset_id=args.dataset_id)
     print(f"wrote {dataset_id} to {datasets_root() / dataset_id}")
@@ -218,6 +258,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _cmd_info(args.name, args.json)
         if args.action == "generate":
             return _cmd_generate(args)
+        if args.action == "train-ant":
+            return _cmd_train_ant(args)
         return _cmd_sample(args)
     except (UnknownTaskError, FileNotFoundError, FileExistsError, ValueError, RuntimeError) as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -26,7 +26,7 @@ import shutil
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any, cast
+from typing import Any, Protocol, cast
 
 import gymnasium as gym
 import numpy as np
@@ -267,7 +267,13 @@ def replay_buffer_of(model: SAC) -> ReplayBuffer:
     return model.replay_buffer
 
 
-def save_checkpoint(model: OffPolicyAlgorithm, folder: Path, progress: SacProgress) -> None:
+class RunRecord(Protocol):
+    """A run's progress, written into its folder."""
+
+    def save(self, folder: Path) -> None: ...
+
+
+def save_checkpoint(model: OffPolicyAlgorithm, folder: Path, progress: RunRecord) -> None:
     """Model, replay buffer, then progress: the progress file is written last, so it never
     points at a checkpoint that is not complete."""
     tmp_model = folder / ("tmp-" + MODEL_FILE)

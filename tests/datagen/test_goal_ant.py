@@ -153,14 +153,16 @@ def test_the_demonstrator_runs_each_env_toward_its_own_goal() -> None:
 
     goals = [np.array([0.0, 30.0]), np.array([30.0, 0.0])]
     envs = [GoalReachAnt(terminate_on_fall=False) for _ in goals]
-    obs = np.stack([env.reset(seed=i, options={"goal": g})[0] for i, (env, g) in enumerate(zip(envs, goals, strict=False))])
+    obs = np.stack(
+        [env.reset(seed=i, options={"goal": g})[0] for i, (env, g) in enumerate(zip(envs, goals, strict=True))]
+    )
     demonstrator = SteeredDemonstrator(AntExpert(experts), 2, SteeringSettings(heading_rate_deg=10.0))
     assert [abs(body_yaw(o[:27])) < 0.5 for o in obs] == [True, True]
     starts = [env.ant.data.qpos[:2].copy() for env in envs]
     for _ in range(150):
         actions = demonstrator(obs)
-        obs = np.stack([env.step(a)[0] for env, a in zip(envs, actions, strict=False)])
-    for env, start, goal in zip(envs, starts, goals, strict=False):
+        obs = np.stack([env.step(a)[0] for env, a in zip(envs, actions, strict=True)])
+    for env, start, goal in zip(envs, starts, goals, strict=True):
         d_x, d_y = env.ant.data.qpos[:2] - start
         bearing = math.degrees(math.atan2(goal[1] - start[1], goal[0] - start[0]))
         assert math.hypot(d_x, d_y) > 3.0

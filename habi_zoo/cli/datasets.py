@@ -99,6 +99,9 @@ def build_parser() -> argparse.ArgumentParser:
     ant.add_argument(
         "--demo", action="store_true", help="play the first steps with the steered TRPO runner, not uniform noise"
     )
+    ant.add_argument(
+        "--learning-starts", type=int, default=None, help="env steps played before the first gradient step (10,000)"
+    )
     ant.add_argument("--bc-steps", type=int, default=None, help="behaviour-cloning steps on the demonstrations")
     ant.add_argument(
         "--critic-warmup-steps", type=int, default=None, help="gradient steps, after cloning, of the critic alone"
@@ -227,6 +230,7 @@ def _cmd_train_ant(args: argparse.Namespace) -> int:
         for key, value in (
             ("gradient_steps", args.gradient_steps),
             ("n_envs", args.n_envs),
+            ("learning_starts", args.learning_starts),
             ("bc_steps", args.bc_steps),
             ("critic_warmup_steps", args.critic_warmup_steps),
             ("eval_every", args.eval_every),

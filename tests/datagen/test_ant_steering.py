@@ -7,8 +7,8 @@ import pytest
 from habi_zoo.datagen.ant_route import run_to_goal
 from habi_zoo.datagen.ant_state import body_yaw
 from habi_zoo.datagen.ant_steering import AntWaypointController, SteeredAnt, SteeringSettings
-from habi_zoo.datagen.experts import default_experts_dir
 from habi_zoo.envs.make_env import make_env
+from tests.datagen.experts import EXPERTS, needs_trpo
 
 STANDING = np.r_[0.55, 1.0, np.zeros(25)]
 """A 27-d ant state with the torso level and facing +x."""
@@ -47,19 +47,12 @@ def test_a_stalled_ant_is_shaken_loose_and_the_run_is_reported() -> None:
     env.close()
 
 
-experts = default_experts_dir()
-needs_trpo = pytest.mark.skipif(
-    experts is None or not (experts / "trpo" / "Ant-v3_1").is_dir(),
-    reason="the published TRPO Ant-v3 agent (rl-trained-agents) is not on this machine",
-)
-
-
 @needs_trpo
 @pytest.mark.parametrize("target_deg", [90.0, -90.0])
 def test_the_published_runner_runs_toward_the_heading_it_is_steered_to(target_deg: float) -> None:
     from habi_zoo.datagen.ant_expert import AntExpert
 
-    steer = SteeredAnt(AntExpert(experts), SteeringSettings(action_scale=1.0, turn_action_scale=1.0))
+    steer = SteeredAnt(AntExpert(EXPERTS), SteeringSettings(action_scale=1.0, turn_action_scale=1.0))
     env = gym.make("Ant-v4")
     obs, _ = env.reset(seed=0)
     for step in range(200):

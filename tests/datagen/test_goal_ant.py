@@ -7,7 +7,6 @@ import pytest
 import torch
 
 from habi_zoo.datagen.ant_state import body_yaw
-from habi_zoo.datagen.experts import default_experts_dir
 from habi_zoo.datagen.goal_ant import (
     GOAL_ANT_OBS_DIM,
     PROGRESS_FILE,
@@ -20,6 +19,7 @@ from habi_zoo.datagen.goal_ant import (
     train_goal_ant,
 )
 from habi_zoo.envs.make_env import make_env
+from tests.datagen.experts import EXPERTS, needs_trpo
 
 TINY = GoalAntRecipe(
     gradient_steps=60,
@@ -139,13 +139,6 @@ def test_the_maze_follower_shows_the_policy_the_offset_to_the_next_waypoint() ->
     env.close()
 
 
-experts = default_experts_dir()
-needs_trpo = pytest.mark.skipif(
-    experts is None or not (experts / "trpo" / "Ant-v3_1").is_dir(),
-    reason="the published TRPO Ant-v3 agent (rl-trained-agents) is not on this machine",
-)
-
-
 @needs_trpo
 def test_the_demonstrator_runs_each_env_toward_its_own_goal() -> None:
     from habi_zoo.datagen.ant_expert import AntExpert
@@ -156,7 +149,7 @@ def test_the_demonstrator_runs_each_env_toward_its_own_goal() -> None:
     obs = np.stack(
         [env.reset(seed=i, options={"goal": g})[0] for i, (env, g) in enumerate(zip(envs, goals, strict=True))]
     )
-    demonstrator = SteeredDemonstrator(AntExpert(experts), 2, SteeringSettings(heading_rate_deg=10.0))
+    demonstrator = SteeredDemonstrator(AntExpert(EXPERTS), 2, SteeringSettings(heading_rate_deg=10.0))
     assert [abs(body_yaw(o[:27])) < 0.5 for o in obs] == [True, True]
     starts = [env.ant.data.qpos[:2].copy() for env in envs]
     for _ in range(150):

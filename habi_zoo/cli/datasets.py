@@ -7,6 +7,7 @@ import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 from habi_zoo.data.dataset import load_dataset
 from habi_zoo.data.minari_io import (
@@ -98,6 +99,9 @@ def build_parser() -> argparse.ArgumentParser:
     ant.add_argument("--n-envs", type=_positive_int, default=None, help="env steps per gradient step (default 16)")
     ant.add_argument(
         "--demo", action="store_true", help="play the first steps with the steered TRPO runner, not uniform noise"
+    )
+    ant.add_argument(
+        "--net-arch", type=_positive_int, nargs="+", default=None, help="hidden widths (default: 256 256 256 256)"
     )
     ant.add_argument(
         "--learning-starts", type=int, default=None, help="env steps played before the first gradient step (10,000)"
@@ -225,11 +229,12 @@ def _cmd_generate_locomotion(args: argparse.Namespace) -> int:
 
 
 def _cmd_train_ant(args: argparse.Namespace) -> int:
-    overrides = {
+    overrides: dict[str, Any] = {
         key: value
         for key, value in (
             ("gradient_steps", args.gradient_steps),
             ("n_envs", args.n_envs),
+            ("net_arch", tuple(args.net_arch) if args.net_arch else None),
             ("learning_starts", args.learning_starts),
             ("bc_steps", args.bc_steps),
             ("critic_warmup_steps", args.critic_warmup_steps),

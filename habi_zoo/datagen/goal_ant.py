@@ -378,6 +378,8 @@ def train_goal_ant(
 ) -> tuple[SAC, GoalAntProgress]:
     """Train (or resume) the goal-reaching ant of ``recipe`` under ``work_root``, to its cap.
 
+    A run resumes under the same settings; only its cap (``gradient_steps``) may change.
+
     ``on_step(n)`` is called after each env step with the gradient steps so far (tests use it to
     interrupt a run). A resumed run restarts its envs' episodes.
     """
@@ -387,11 +389,15 @@ def train_goal_ant(
     if (folder / PROGRESS_FILE).is_file():
         progress = GoalAntProgress.load(folder)
         saved = {**progress.recipe, "net_arch": tuple(progress.recipe["net_arch"])}
-        if saved != asdict(recipe):
+        wanted = asdict(recipe)
+        if {k: v for k, v in saved.items() if k != "gradient_steps"} != {
+            k: v for k, v in wanted.items() if k != "gradient_steps"
+        }:
             raise ValueError(
                 f"the goal-ant run in {folder} was started with other settings ({progress.recipe}); "
                 f"these are {asdict(recipe)}. Delete the folder or use the same settings to resume it."
             )
+        progress.recipe = wanted  # the cap may move: it decides when the run stops, not how it trains
         model = _DemonstratedSAC.load(folder / MODEL_FILE, env=_vec_env(recipe), device="cpu")
         model.load_replay_buffer(folder / BUFFER_FILE)
         model._last_obs = None  # saved with the model; None forces a fresh reset

@@ -144,3 +144,19 @@ def test_killed_generation_leaves_nothing_under_the_final_id(tmp_path: Path) -> 
     )
     assert result.returncode == 0, result.stderr
     assert not staging.exists()
+
+
+def test_train_ant_trains_then_resumes_its_run_to_a_higher_cap(tmp_path: Path) -> None:
+    tiny = ("--n-envs", "2", "--net-arch", "16", "16", "--learning-starts", "64", "--eval-every", "10")
+    first = run_cli(tmp_path, "datasets", "train-ant", "--gradient-steps", "10", *tiny, "--work-dir", str(tmp_path))
+    assert first.returncode == 0, first.stderr
+    assert "goal-ant-seed0" in first.stdout and "10 gradient steps" in first.stdout
+    again = run_cli(tmp_path, "datasets", "train-ant", "--gradient-steps", "20", *tiny, "--work-dir", str(tmp_path))
+    assert again.returncode == 0, again.stderr
+    assert "resuming at 10 gradient steps" in again.stdout and "20 gradient steps" in again.stdout
+    assert [json.loads(line)["gradient_steps"] for line in again.stdout.splitlines() if line.startswith("{")] == [
+        10,
+        20,
+    ]
+    other = run_cli(tmp_path, "datasets", "train-ant", "--seed", "0", "--n-envs", "3", "--work-dir", str(tmp_path))
+    assert other.returncode == 2 and "other settings" in other.stderr

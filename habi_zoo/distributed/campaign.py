@@ -19,7 +19,7 @@ def run_campaign_on_ray(
     """Advance the campaign's runs (or those in ``only``) as Ray tasks of one CPU each."""
     ray = connect(address)
     remote = ray.remote(num_cpus=1, max_retries=3, retry_exceptions=[RuntimeError, OSError])(advance)
-    pending = {remote.remote(campaign, run): run for run in campaign.runs if not only or run.name in only}
+    pending = {remote.remote(campaign, run): run for run in campaign.select(only)}
     outcomes = []
     while pending:
         [ready], _ = ray.wait(list(pending), num_returns=1)

@@ -112,6 +112,13 @@ class Campaign:
     log_folder: Path
     curves_dir: Path
 
+    def select(self, only: Sequence[str] = ()) -> list[CampaignRun]:
+        """The runs named in ``only`` (every run when empty); an unknown name is a ValueError."""
+        unknown = set(only) - {r.name for r in self.runs}
+        if unknown:
+            raise ValueError(f"--only names no run of the campaign: {', '.join(sorted(unknown))}")
+        return [r for r in self.runs if not only or r.name in only]
+
 
 def load_campaign(
     path: str | os.PathLike[str], log_folder: Path | None = None, curves_dir: Path | None = None
@@ -382,10 +389,9 @@ def beats(candidate: dict[str, Any], incumbent: dict[str, Any] | None, margin_se
     return gap > margin_se * se if se > 0 else gap > 0
 
 
-def _finish(
-    campaign: Campaign, run: CampaignRun, step: int, reason: str, report: Callable[[str], None]
-) -> dict[str, Any]:
-    """The final evaluation under the best rule, and bundling when it beats the bundled checkpoint."""
+def _bundle_if_better(campaign: Campaign, run: CampaignRun, step: int, report: Callable[[str], None]) -> dict[str, Any]:
+    """The current weights under the best rule of the curve point at ``step``, saved inference-only,
+    evaluated on ``final_episodes`` and bundled when they beat the bundled checkpoint."""
     points_all = read_curve(curve_path(campaign, run))
     points = [p for p in points_all if p["step"] == step]
     rule_name = max(points, key=lambda p: p["normalized_score"] or -math.inf)["rule"] if points else "default"
@@ -393,7 +399,7 @@ def _finish(
     candidate_file = campaign.log_folder / "candidates" / f"{run.name}-step{step}-{rule_name}.zip"
     model.save(candidate_file, inference_only=True)  # the rule becomes the file's own inference settings
     row = _evaluate(campaign, candidate_file, run, {}, run.final_episodes)
-    outcome: dict[str, Any] = {"run": asdict(run), "step": step, "reason": reason, "rule": rule_name, "final": row}
+    outcome: dict[str, Any] = {"run": asdict(run), "step": step, "rule": rule_name, "final": row}
     entry = load_registry().get(run.name)
     incumbent = entry.results if entry is not None and entry.status == "bundled" else None
     if entry is None or not beats(row, incumbent):
@@ -407,7 +413,29 @@ def _finish(
     _write_eval_records(campaign, run, run.name, resolve(run.name), row, report)
     report(f"{run.name}: bundled at {row['normalized_score']:.1f} (was {incumbent and incumbent['normalized_score']})")
     outcome["bundled"] = True
-    if run.habit is not None:
+    return outcome
+
+
+def bundle_latest(campaign: Campaign, run: CampaignRun, report: Callable[[str], None] = print) -> dict[str, Any]:
+    """Bundle a run that is still training at its latest curve point, when that beats the bundled file.
+
+    Only the teacher: its habit is retrained when the run finishes. The run's folder is untouched,
+    so the campaign goes on from it.
+    """
+    points = read_curve(curve_path(campaign, run))
+    step = _current_step(campaign, run)
+    if not any(p["step"] == step for p in points):
+        raise ValueError(f"{run.name} has no curve point at its current step {step}: run the campaign first")
+    return _bundle_if_better(campaign, run, step, report)
+
+
+def _finish(
+    campaign: Campaign, run: CampaignRun, step: int, reason: str, report: Callable[[str], None]
+) -> dict[str, Any]:
+    """The final evaluation under the best rule, bundling when it beats the bundled checkpoint, then
+    the habit of a bundled teacher."""
+    outcome = {"reason": reason, **_bundle_if_better(campaign, run, step, report)}
+    if outcome["bundled"] and run.habit is not None:
         outcome["habit"] = _habitize(campaign, run, report)
     return outcome
 
@@ -499,10 +527,7 @@ def run_campaign(
     A run that fails (e.g. its dataset is not on disk) is reported and the others go on; then
     :class:`CampaignFailed` names every failure.
     """
-    selected = [r for r in campaign.runs if not only or r.name in only]
-    unknown = set(only) - {r.name for r in campaign.runs}
-    if unknown:
-        raise ValueError(f"--only names no run of the campaign: {', '.join(sorted(unknown))}")
+    selected = campaign.select(only)
     outcomes, failures = [], []
 
     def done(run: CampaignRun, outcome: Callable[[], dict[str, Any]]) -> None:

@@ -136,6 +136,47 @@ def test_without_its_run_folder_a_run_continues_the_bundled_checkpoint_and_keeps
     assert not (tmp_path / "zoo" / "evals").exists()  # nothing bundled, no record written
 
 
+def test_a_run_still_training_bundles_its_latest_point_and_trains_on(
+    umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    registry = _registry(tmp_path, monkeypatch, bundled_score=-1000.0)
+    spec = _spec(tmp_path)
+    curves = tmp_path / "zoo" / "curves" / "dql-maze2d-umaze.csv"
+    first = _campaign(tmp_path, spec)
+    deadline = time.time() + 600
+    while (not curves.is_file() or len(curves.read_text().splitlines()) < 3) and time.time() < deadline:
+        time.sleep(0.2)
+    first.send_signal(signal.SIGKILL)
+    first.wait(timeout=30)
+    run_folder = tmp_path / "logs" / "dql" / "maze2d-umaze_1"
+    trained = DQL.load(run_folder / "dql-maze2d-umaze.zip").num_timesteps
+
+    def bundle() -> subprocess.CompletedProcess[str]:
+        return subprocess.run(
+            [sys.executable, "-m", "habi_zoo", "campaign", "bundle", str(spec), "--only", "dql-maze2d-umaze"],
+            cwd=tmp_path,
+            env={**os.environ, "HABI_ZOO_CACHE": str(tmp_path / "cache")},
+            capture_output=True,
+            text=True,
+            timeout=600,
+        )
+
+    if (trained, "default") not in _curve(tmp_path, spec):  # killed between a checkpoint and its point
+        refused = bundle()
+        assert refused.returncode == 2 and "no curve point at its current step" in refused.stderr
+        return
+    first_bundle = bundle()
+    assert first_bundle.returncode == 0, first_bundle.stderr
+    assert "bundled at" in first_bundle.stdout
+    entry = load_registry(registry)["dql-maze2d-umaze"]
+    assert entry.budget is not None and entry.budget["gradient_steps"] == trained
+    assert entry.sha256 == sha256_file(tmp_path / "zoo" / "dql-maze2d-umaze.zip")
+    assert not (tmp_path / "logs" / "outcomes").exists()  # the run is not finished
+    again = bundle()  # the same file again is no clear gain
+    assert again.returncode == 0 and "does not beat the bundled" in again.stdout
+    assert load_registry(registry)["dql-maze2d-umaze"].sha256 == entry.sha256
+
+
 def test_stop_rules_and_the_bundle_margin() -> None:
     run = CampaignRun("dql", "hopper-medium", step_cap=100, target=80.0, eval_every=10, min_steps=30)
 

@@ -135,25 +135,26 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/hopper/medium-v0
     file: dql-hopper-medium.zip
-    sha256: 98dc51ebdb131491715950725dea8672ff55c26287a0e8cd83ee3ad511e33908
+    sha256: 2b42266fa94bd58868fcee3cb3921ceb306cf53fb1c296a39bdb023c53cedd1b
     bundled_path: zoo/dql-hopper-medium.zip
     budget:
-      gradient_steps: 50000
+      gradient_steps: 75000
       paper_gradient_steps: 2000000
       profile: cpu
       machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
       rule: ema-argmax
+      campaign_train_seconds: 5982.3
     results:
-      normalized_score: 50.161
-      normalized_score_se: 0.304
-      paper_score: 50.161
-      paper_score_se: 0.304
+      normalized_score: 65.513
+      normalized_score_se: 1.583
+      paper_score: 65.513
+      paper_score_se: 1.583
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 1612.254
-      return_se: 9.886
+      mean_return: 2111.902
+      return_se: 51.522
       success_rate: null
       episodes: 100
-      decisions_per_second: 519.4
+      decisions_per_second: 483.1
       seed: 0
       n_envs: 10
       deterministic: true

@@ -273,15 +273,17 @@ def goal_reach_rate(
 
     ``act`` maps a (29,) observation to an (8,) action; ``new_episode`` is called before each
     episode (for policies with state). Returns the fraction that reached the goal within
-    ``max_steps``, the fraction that fell, and the mean steps of those that reached it.
+    ``max_steps``, the fraction that fell, the mean steps of those that reached it, and the mean
+    metres by which the episodes closed their distance to the goal (a signal before any success).
     """
     env = GoalReachAnt(goal_threshold=MAZE_SWITCH_RADIUS, continuing_task=False, terminate_on_fall=True)
     rng = np.random.default_rng(seed)
-    reached, fell, steps = 0, 0, []
+    reached, fell, steps, closed = 0, 0, [], []
     for episode in range(episodes):
         angle = 2 * math.pi * episode / episodes
         goal = rng.uniform(2.0, 8.0) * np.array([math.cos(angle), math.sin(angle)])
         obs, _ = env.reset(seed=seed + episode, options={"goal": goal})
+        start_distance = float(np.linalg.norm(obs[27:]))
         if new_episode is not None:
             new_episode()
         for step in range(max_steps):
@@ -292,11 +294,13 @@ def goal_reach_rate(
                 if info["success"]:
                     steps.append(step + 1)
                 break
+        closed.append(start_distance - float(np.linalg.norm(obs[27:])))
     env.close()
     return {
         "success": reached / episodes,
         "fell": fell / episodes,
         "mean_steps": float(np.mean(steps)) if steps else float("nan"),
+        "mean_closed_m": float(np.mean(closed)),
     }
 
 

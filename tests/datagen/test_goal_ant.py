@@ -16,6 +16,7 @@ from habi_zoo.datagen.goal_ant import (
     SteeredDemonstrator,
     behaviour_clone,
     deterministic_actor,
+    goal_reach_rate,
     train_goal_ant,
 )
 from habi_zoo.envs.make_env import make_env
@@ -161,3 +162,13 @@ def test_the_demonstrator_runs_each_env_toward_its_own_goal() -> None:
         assert math.hypot(d_x, d_y) > 3.0
         assert abs((math.degrees(math.atan2(d_y, d_x)) - bearing + 180) % 360 - 180) < 20.0
         env.close()
+
+
+def test_an_ant_that_does_nothing_reaches_no_goal_and_closes_no_distance() -> None:
+    calls: list[int] = []
+    score = goal_reach_rate(
+        lambda obs: np.zeros(8, dtype=np.float32), episodes=3, seed=0, max_steps=30, new_episode=lambda: calls.append(1)
+    )
+    assert calls == [1, 1, 1]
+    assert score["success"] == 0.0 and score["fell"] == 0.0 and math.isnan(score["mean_steps"])
+    assert abs(score["mean_closed_m"]) < 0.2

@@ -6,7 +6,7 @@ switch radius 0.45) over ``--pairs`` random (start, goal) pairs (reset seeds 0..
 AntMaze_Medium-v4 and AntMaze_Large-v4, 1,000 steps each.
 
     python -m benchmarks.antmaze_goal_ant --model RUN/snapshots/step-00050000.zip --pairs 50
-    python -m benchmarks.antmaze_goal_ant --demonstrator --pairs 0   # the steered TRPO runner, open space
+    python -m benchmarks.antmaze_goal_ant --runner --pairs 50   # the steered TRPO runner alone
 """
 
 from __future__ import annotations
@@ -18,12 +18,15 @@ from typing import Any
 
 import numpy as np
 import torch
-from stable_baselines3 import SAC
 
 from habi_zoo.datagen.ant_route import run_to_goal
-from habi_zoo.datagen.ant_steering import SteeringSettings
-from habi_zoo.datagen.experts import default_experts_dir
-from habi_zoo.datagen.goal_ant import GoalAntFollower, SteeredDemonstrator, deterministic_actor, goal_reach_rate
+from habi_zoo.datagen.goal_ant import (
+    GoalAntFollower,
+    RunnerGoalPolicy,
+    goal_reach_rate,
+    load_goal_policy,
+    load_runner,
+)
 from habi_zoo.envs.make_env import make_env
 
 MAZES = ("antmaze-medium-play", "antmaze-large-play")
@@ -32,34 +35,21 @@ MAZES = ("antmaze-medium-play", "antmaze-large-play")
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     source = parser.add_mutually_exclusive_group(required=True)
-    source.add_argument("--model", type=Path, help="a goal-ant SAC zip (a run's snapshot)")
-    source.add_argument("--demonstrator", action="store_true", help="the steered TRPO runner instead")
+    source.add_argument("--model", type=Path, help="a goal-ant run's snapshot (RUN/snapshots/step-*.zip)")
+    source.add_argument("--runner", action="store_true", help="the steered TRPO runner alone")
     parser.add_argument("--open-episodes", type=int, default=40)
     parser.add_argument("--pairs", type=int, default=50)
     parser.add_argument("--out", type=Path, default=None, help="also write the results as JSON")
     args = parser.parse_args()
     torch.set_num_threads(1)
-    new_episode = None
-    if args.model is not None:
-        act = deterministic_actor(SAC.load(args.model, device="cpu"))
-    else:
-        from habi_zoo.datagen.ant_expert import AntExpert
-
-        demonstrator = SteeredDemonstrator(AntExpert(default_experts_dir()), 1, SteeringSettings())
-
-        def act(obs: np.ndarray) -> np.ndarray:
-            return demonstrator(obs[None])[0]
-
-        def new_episode() -> None:
-            demonstrator.restart(np.ones(1, dtype=bool))
-
+    policy = load_goal_policy(args.model) if args.model is not None else RunnerGoalPolicy(load_runner(None))
     results: dict[str, object] = {"source": str(args.model) if args.model else "steered TRPO"}
-    results["open_space"] = goal_reach_rate(act, args.open_episodes, seed=20_000, new_episode=new_episode)
+    results["open_space"] = goal_reach_rate(policy, args.open_episodes, seed=20_000)
     print(f"open space, {args.open_episodes} goals: {results['open_space']}", flush=True)
-    if args.pairs and args.model is not None:
+    if args.pairs:
         for task in MAZES:
             env: Any = make_env(task)  # an AntMaze, not a vector env
-            runs = [run_to_goal(env, GoalAntFollower(env.unwrapped.maze, act), seed) for seed in range(args.pairs)]
+            runs = [run_to_goal(env, GoalAntFollower(env.unwrapped.maze, policy), seed) for seed in range(args.pairs)]
             env.close()
             reached = [r.success_step for r in runs if r.success_step is not None]
             results[task] = {

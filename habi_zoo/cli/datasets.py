@@ -98,7 +98,10 @@ def build_parser() -> argparse.ArgumentParser:
     ant.add_argument("--seed", type=int, default=0)
     ant.add_argument("--n-envs", type=_positive_int, default=None, help="env steps per gradient step (default 16)")
     ant.add_argument(
-        "--demo", action="store_true", help="play the first steps with the steered TRPO runner, not uniform noise"
+        "--residual-scale",
+        type=float,
+        default=None,
+        help="learn a correction of at most this size to the steered TRPO runner (default 0: plain SAC)",
     )
     ant.add_argument(
         "--net-arch", type=_positive_int, nargs="+", default=None, help="hidden widths (default: 256 256 256 256)"
@@ -106,13 +109,9 @@ def build_parser() -> argparse.ArgumentParser:
     ant.add_argument(
         "--learning-starts", type=int, default=None, help="env steps played before the first gradient step (10,000)"
     )
-    ant.add_argument("--bc-steps", type=int, default=None, help="behaviour-cloning steps on the demonstrations")
-    ant.add_argument(
-        "--critic-warmup-steps", type=int, default=None, help="gradient steps, after cloning, of the critic alone"
-    )
     ant.add_argument("--eval-every", type=_positive_int, default=None, help="gradient steps between evaluations")
     ant.add_argument("--work-dir", default=None, help="folder of the run (default: the SAC runs' folder)")
-    ant.add_argument("--experts-dir", default=None, help="folder of DLR-RM/rl-trained-agents (for --demo)")
+    ant.add_argument("--experts-dir", default=None, help="folder of DLR-RM/rl-trained-agents (for --residual-scale)")
     sample = sub.add_parser(
         "sample",
         help="collect a small dataset in a task's real env with random actions "
@@ -236,13 +235,12 @@ def _cmd_train_ant(args: argparse.Namespace) -> int:
             ("n_envs", args.n_envs),
             ("net_arch", tuple(args.net_arch) if args.net_arch else None),
             ("learning_starts", args.learning_starts),
-            ("bc_steps", args.bc_steps),
-            ("critic_warmup_steps", args.critic_warmup_steps),
+            ("residual_scale", args.residual_scale),
             ("eval_every", args.eval_every),
         )
         if value is not None
     }
-    recipe = GoalAntRecipe(seed=args.seed, demo_steps=args.demo, **overrides)
+    recipe = GoalAntRecipe(seed=args.seed, **overrides)
     work_dir = Path(args.work_dir) if args.work_dir else work_root()
     _, progress = train_goal_ant(recipe, work_dir, experts_dir=Path(args.experts_dir) if args.experts_dir else None)
     steps = f"{progress.gradient_steps} gradient steps, {progress.env_steps} env steps"

@@ -11,10 +11,11 @@ Two departures, both recorded in the recipe:
 
 - ``terminate_on_fall``: the episode ends when the torso leaves Ant's healthy height or turns over.
   Minari's wrapper never terminates, and Ant-v4 then pays its survival bonus to a flipped ant.
-- ``demo_steps``: the first env steps are played by the published TRPO runner steered toward the
-  goal (:mod:`habi_zoo.datagen.ant_steering`) instead of by uniform noise; the actor is then
-  behaviour-cloned on them, and the critic learns ``critic_warmup_steps`` gradient steps alone
-  before the actor follows it.
+- ``residual_scale``: when positive, the policy learns a correction to the published TRPO runner
+  steered toward the goal (:mod:`habi_zoo.datagen.ant_steering`): the env plays
+  ``clip(runner + residual_scale * action, -1, 1)``, so learning starts from a runner that
+  already moves toward its goals instead of from uniform noise. The policy then needs the
+  experts folder at every use.
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ import math
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol, SupportsFloat
 
 import gymnasium as gym
 import numpy as np
@@ -40,7 +41,7 @@ from habi_zoo.datagen.ant_route import MazeRoute
 from habi_zoo.datagen.ant_state import UPRIGHT_MIN, body_yaw, upright
 from habi_zoo.datagen.ant_steering import SteeredAnt, SteeringSettings
 from habi_zoo.datagen.experts import default_experts_dir
-from habi_zoo.datagen.sac_medium import BUFFER_FILE, MODEL_FILE, replay_buffer_of, save_checkpoint
+from habi_zoo.datagen.sac_medium import BUFFER_FILE, MODEL_FILE, save_checkpoint
 
 GOAL_ANT_OBS_DIM = 29
 """The policy's input: the 27-d ant state, then the goal's (x, y) offset from the torso."""
@@ -122,18 +123,13 @@ class GoalAntRecipe:
     action_noise: float = 0.3
     buffer_size: int = 1_000_000
     learning_starts: int = 10_000
-    """Env steps played before the first gradient step: uniform noise, or the demonstrator."""
+    """Env steps of uniform noise before the first gradient step."""
     goal_threshold: float = 0.2
     forward_reward_scale: float = 10.0
     max_episode_steps: int = 1000
     terminate_on_fall: bool = True
-    demo_steps: bool = False
-    """Whether the steered TRPO runner plays the ``learning_starts`` steps (needs the experts folder)."""
-    demo_noise: float = 0.2
-    bc_steps: int = 0
-    """Behaviour-cloning gradient steps of the actor on the demonstrations."""
-    critic_warmup_steps: int = 0
-    """SAC gradient steps, after cloning, during which only the critic (and entropy) learn."""
+    residual_scale: float = 0.0
+    """0: plain SAC; otherwise the policy corrects the steered TRPO runner by this much at most."""
     eval_every: int = 25_000
     """Gradient steps between evaluations (and checkpoints)."""
     eval_episodes: int = 20
@@ -142,22 +138,25 @@ class GoalAntRecipe:
         for name in ("gradient_steps", "n_envs", "buffer_size", "max_episode_steps", "eval_every", "eval_episodes"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name} must be a positive integer, got {getattr(self, name)}")
-        for name in ("learning_starts", "bc_steps", "critic_warmup_steps"):
-            if getattr(self, name) < 0:
-                raise ValueError(f"{name} must be >= 0, got {getattr(self, name)}")
-        if (self.bc_steps or self.critic_warmup_steps) and not self.demo_steps:
-            raise ValueError("bc_steps and critic_warmup_steps need demo_steps=True (demonstrations to learn from)")
+        if self.learning_starts < 0:
+            raise ValueError(f"learning_starts must be >= 0, got {self.learning_starts}")
+        if not 0.0 <= self.residual_scale <= 2.0:
+            raise ValueError(f"residual_scale must lie in [0, 2], got {self.residual_scale}")
 
     def run_name(self) -> str:
         return f"goal-ant-seed{self.seed}"
 
-    def make_env(self, continuing_task: bool = True) -> gym.Env:
-        env = GoalReachAnt(
+    def make_env(self, runner: Callable[[np.ndarray], np.ndarray] | None = None) -> gym.Env:
+        """The training env; ``runner`` (the TRPO agent, 27-d state -> action) when ``residual_scale``."""
+        env: gym.Env = GoalReachAnt(
             goal_threshold=self.goal_threshold,
             forward_reward_scale=self.forward_reward_scale,
-            continuing_task=continuing_task,
             terminate_on_fall=self.terminate_on_fall,
         )
+        if self.residual_scale:
+            if runner is None:
+                raise ValueError("a residual recipe needs the runner (the experts folder's TRPO Ant agent)")
+            env = RunnerResidual(env, runner, self.residual_scale)
         return gym.wrappers.TimeLimit(env, self.max_episode_steps)
 
 
@@ -168,9 +167,8 @@ class GoalAntProgress:
     recipe: dict[str, Any]
     gradient_steps: int = 0
     env_steps: int = 0
-    cloned: bool = False
     evaluations: list[dict[str, float]] = field(default_factory=list)
-    """``{"gradient_steps", "env_steps", "success", "fell", "mean_steps"}`` per evaluation."""
+    """``{"gradient_steps", "env_steps", **goal_reach_rate(...)}`` per evaluation."""
 
     def save(self, folder: Path) -> None:
         atomic_write_text(folder / PROGRESS_FILE, json.dumps(asdict(self), indent=2))
@@ -180,99 +178,119 @@ class GoalAntProgress:
         return cls(**json.loads((folder / PROGRESS_FILE).read_text()))
 
 
-class SteeredDemonstrator:
-    """The steered TRPO runner for a batch of GoalReachAnt envs: (n, 29) observations -> (n, 8) actions.
+class GoalPolicy(Protocol):
+    """A goal-reaching ant policy: (29,) observation -> (8,) action, with state per episode."""
 
-    Each env keeps its own frame heading, turned back to the body's yaw when its episode restarts.
-    """
+    def reset(self, obs: np.ndarray) -> None: ...
 
-    def __init__(self, expert: Callable[[np.ndarray], np.ndarray], n_envs: int, settings: SteeringSettings) -> None:
-        self.steers = [SteeredAnt(expert, settings) for _ in range(n_envs)]
-        self.started = np.ones(n_envs, dtype=bool)
+    def __call__(self, obs: np.ndarray) -> np.ndarray: ...
 
-    def restart(self, episode_starts: np.ndarray) -> None:
-        self.started |= np.asarray(episode_starts, dtype=bool)
+
+class SacGoalPolicy:
+    """The mean action of a SAC actor, calling the network directly (``predict`` costs more)."""
+
+    def __init__(self, model: SAC) -> None:
+        self.policy = model.policy
+
+    def reset(self, obs: np.ndarray) -> None:
+        pass
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:
-        actions = []
-        for i, (steer, row) in enumerate(zip(self.steers, obs, strict=True)):
-            if self.started[i]:
-                steer.heading = body_yaw(row[:27])
-                self.started[i] = False
-            actions.append(steer(row[:27], math.atan2(row[28], row[27])))
-        return np.stack(actions)
-
-
-class _DemonstratedSAC(SAC):
-    """SAC whose ``learning_starts`` steps are played by a demonstrator instead of uniform noise."""
-
-    demonstrator: SteeredDemonstrator | None = None
-    demo_noise: float = 0.0
-
-    def _sample_action(self, learning_starts: int, action_noise: Any = None, n_envs: int = 1) -> Any:
-        if self.demonstrator is None or self.num_timesteps >= learning_starts:
-            return super()._sample_action(learning_starts, action_noise, n_envs)
-        assert self._last_obs is not None
-        action = self.demonstrator(np.asarray(self._last_obs))
-        action = action + self.demo_noise * np.random.standard_normal(action.shape)
-        action = np.clip(action, -1.0, 1.0).astype(np.float32)
-        return action, self.policy.scale_action(action)
-
-    def _store_transition(
-        self, replay_buffer: Any, buffer_action: Any, new_obs: Any, reward: Any, dones: Any, infos: Any
-    ) -> None:
-        super()._store_transition(replay_buffer, buffer_action, new_obs, reward, dones, infos)
-        if self.demonstrator is not None:
-            self.demonstrator.restart(dones)
-
-    def _excluded_save_params(self) -> list[str]:
-        return [*super()._excluded_save_params(), "demonstrator", "demo_noise"]
-
-
-def behaviour_clone(model: SAC, steps: int, std: float, batch_size: int = 256) -> float:
-    """``steps`` Adam steps of the actor toward the buffer's actions; returns the last loss.
-
-    The squashed mean regresses on the actions, and the log standard deviation on ``log(std)``,
-    the noise the demonstrations were played with. (A likelihood fit would shrink the deviation
-    to its floor before the mean fits, and leave SAC a policy with no exploration.)
-    """
-    actor, buffer = model.actor, replay_buffer_of(model)
-    loss = torch.zeros(())
-    for _ in range(steps):
-        batch = buffer.sample(batch_size)
-        mean, log_std, _ = actor.get_action_dist_params(batch.observations)
-        loss = torch.nn.functional.mse_loss(torch.tanh(mean), batch.actions) + torch.nn.functional.mse_loss(
-            log_std, torch.full_like(log_std, math.log(std))
-        )
-        actor.optimizer.zero_grad()
-        loss.backward()
-        actor.optimizer.step()
-    return float(loss.detach())
-
-
-def deterministic_actor(model: SAC) -> Callable[[np.ndarray], np.ndarray]:
-    """``obs (29,) -> action (8,)``: the policy's mean action, calling the network directly."""
-    policy = model.policy
-
-    def act(obs: np.ndarray) -> np.ndarray:
         with torch.no_grad():
-            action = policy._predict(torch.as_tensor(obs, dtype=torch.float32)[None], deterministic=True)
+            action = self.policy._predict(torch.as_tensor(obs, dtype=torch.float32)[None], deterministic=True)
         return np.asarray(action.numpy()[0], dtype=np.float32)
 
-    return act
+
+class RunnerGoalPolicy:
+    """The steered TRPO runner heading for the goal, plus ``scale`` times a residual policy's action."""
+
+    def __init__(
+        self,
+        runner: Callable[[np.ndarray], np.ndarray],
+        residual: GoalPolicy | None = None,
+        scale: float = 0.0,
+        settings: SteeringSettings | None = None,
+    ) -> None:
+        self.steer = SteeredAnt(runner, settings or SteeringSettings())
+        self.residual, self.scale = residual, scale
+
+    def reset(self, obs: np.ndarray) -> None:
+        """Turn the frame back to the body's yaw: a new episode starts from rest."""
+        self.steer.heading = body_yaw(obs[:27])
+        if self.residual is not None:
+            self.residual.reset(obs)
+
+    def base(self, obs: np.ndarray) -> np.ndarray:
+        """The runner's own (8,) action toward the goal of ``obs``."""
+        return self.steer(obs[:27], math.atan2(obs[28], obs[27]))
+
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
+        action = self.base(obs)
+        if self.residual is not None:
+            action = np.clip(action + self.scale * self.residual(obs), -1.0, 1.0).astype(np.float32)
+        return action
 
 
-def goal_reach_rate(
-    act: Callable[[np.ndarray], np.ndarray],
-    episodes: int,
-    seed: int,
-    max_steps: int = 500,
-    new_episode: Callable[[], None] | None = None,
-) -> dict[str, float]:
+class RunnerResidual(gym.Wrapper[np.ndarray, np.ndarray, np.ndarray, np.ndarray]):
+    """A GoalReachAnt whose actions correct the steered runner: it plays ``clip(runner + scale * a)``."""
+
+    def __init__(self, env: gym.Env, runner: Callable[[np.ndarray], np.ndarray], scale: float) -> None:
+        super().__init__(env)
+        self.runner = RunnerGoalPolicy(runner)
+        self.scale = scale
+        self._obs: np.ndarray | None = None
+
+    def reset(self, **kwargs: Any) -> tuple[np.ndarray, dict[str, Any]]:
+        obs, info = self.env.reset(**kwargs)
+        self.runner.reset(obs)
+        self._obs = obs
+        return obs, info
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, SupportsFloat, bool, bool, dict[str, Any]]:
+        assert self._obs is not None, "reset the env first"
+        played = np.clip(self.runner.base(self._obs) + self.scale * np.asarray(action), -1.0, 1.0)
+        obs, reward, terminated, truncated, info = self.env.step(played.astype(np.float32))
+        self._obs = obs
+        return obs, reward, terminated, truncated, info
+
+
+def load_runner(experts_dir: Path | None) -> Callable[[np.ndarray], np.ndarray]:
+    """The published TRPO Ant agent as a 27-d state -> action function."""
+    from habi_zoo.datagen.ant_expert import AntExpert  # sb3-contrib's TRPO, only where a runner is used
+
+    return AntExpert(experts_dir if experts_dir is not None else default_experts_dir())
+
+
+def goal_policy(
+    model: SAC, recipe: GoalAntRecipe, runner: Callable[[np.ndarray], np.ndarray] | None = None
+) -> GoalPolicy:
+    """What a run's SAC model does in an env: its mean action, or that correcting ``runner``."""
+    if not recipe.residual_scale:
+        return SacGoalPolicy(model)
+    if runner is None:
+        raise ValueError("a residual recipe's policy needs the runner (the experts folder's TRPO Ant agent)")
+    return RunnerGoalPolicy(runner, SacGoalPolicy(model), recipe.residual_scale)
+
+
+def load_goal_policy(snapshot: Path, experts_dir: Path | None = None) -> GoalPolicy:
+    """The policy of a run's snapshot (``<run>/snapshots/step-*.zip``), under its run's recipe."""
+    recipe = recipe_of(GoalAntProgress.load(snapshot.parent.parent).recipe)
+    runner = load_runner(experts_dir) if recipe.residual_scale else None
+    return goal_policy(SAC.load(snapshot, device="cpu"), recipe, runner)
+
+
+def recipe_of(saved: dict[str, Any]) -> GoalAntRecipe:
+    """The recipe recorded in a run's progress; fields added since it was written take their defaults."""
+    unknown = set(saved) - set(GoalAntRecipe.__dataclass_fields__)
+    if unknown:
+        raise ValueError(f"the run's recipe has settings this version does not know: {sorted(unknown)}")
+    return GoalAntRecipe(**{**saved, "net_arch": tuple(saved["net_arch"])})
+
+
+def goal_reach_rate(policy: GoalPolicy, episodes: int, seed: int, max_steps: int = 500) -> dict[str, float]:
     """Single-goal episodes (goals at 2-8 m in evenly spread directions), ended at ``MAZE_SWITCH_RADIUS``.
 
-    ``act`` maps a (29,) observation to an (8,) action; ``new_episode`` is called before each
-    episode (for policies with state). Returns the fraction that reached the goal within
+    Returns the fraction that reached the goal within
     ``max_steps``, the fraction that fell, the mean steps of those that reached it, and the mean
     metres by which the episodes closed their distance to the goal (a signal before any success).
     """
@@ -284,10 +302,9 @@ def goal_reach_rate(
         goal = rng.uniform(2.0, 8.0) * np.array([math.cos(angle), math.sin(angle)])
         obs, _ = env.reset(seed=seed + episode, options={"goal": goal})
         start_distance = float(np.linalg.norm(obs[27:]))
-        if new_episode is not None:
-            new_episode()
+        policy.reset(obs)
         for step in range(max_steps):
-            obs, _, terminated, _, info = env.step(act(obs))
+            obs, _, terminated, _, info = env.step(policy(obs))
             if terminated:
                 reached += int(info["success"])
                 fell += int(info["fell"] and not info["success"])
@@ -304,12 +321,14 @@ def goal_reach_rate(
     }
 
 
-def _evaluate_and_checkpoint(model: SAC, recipe: GoalAntRecipe, folder: Path, progress: GoalAntProgress) -> None:
+def _evaluate_and_checkpoint(
+    model: SAC, recipe: GoalAntRecipe, folder: Path, progress: GoalAntProgress, policy: GoalPolicy
+) -> None:
     """Evaluate the policy at its current gradient step (once), keep it as a snapshot, checkpoint."""
     progress.gradient_steps, progress.env_steps = model._n_updates, model.num_timesteps
     if progress.evaluations and progress.evaluations[-1]["gradient_steps"] >= model._n_updates:
         return
-    score = goal_reach_rate(deterministic_actor(model), recipe.eval_episodes, seed=10_000)
+    score = goal_reach_rate(policy, recipe.eval_episodes, seed=10_000)
     progress.evaluations.append({"gradient_steps": model._n_updates, "env_steps": model.num_timesteps, **score})
     (folder / SNAPSHOT_DIR).mkdir(exist_ok=True)
     model.save(folder / SNAPSHOT_DIR / f"step-{model._n_updates:08d}.zip")
@@ -318,10 +337,16 @@ def _evaluate_and_checkpoint(model: SAC, recipe: GoalAntRecipe, folder: Path, pr
 
 class _EvaluateAndCheckpoint(BaseCallback):
     def __init__(
-        self, recipe: GoalAntRecipe, folder: Path, progress: GoalAntProgress, on_step: Callable[[int], None] | None
+        self,
+        recipe: GoalAntRecipe,
+        folder: Path,
+        progress: GoalAntProgress,
+        policy: GoalPolicy,
+        on_step: Callable[[int], None] | None,
     ):
         super().__init__()
-        self.recipe, self.folder, self.progress, self.on_step_hook = recipe, folder, progress, on_step
+        self.recipe, self.folder, self.progress, self.policy = recipe, folder, progress, policy
+        self.on_step_hook = on_step
 
     def _on_step(self) -> bool:
         model = self.model
@@ -329,27 +354,21 @@ class _EvaluateAndCheckpoint(BaseCallback):
         self.progress.gradient_steps, self.progress.env_steps = model._n_updates, model.num_timesteps
         if self.on_step_hook is not None:
             self.on_step_hook(model._n_updates)
-        if model._n_updates >= self.recipe.critic_warmup_steps and not _actor_learns(model):
-            model.actor.requires_grad_(True)
         if model._n_updates and model._n_updates % self.recipe.eval_every == 0:
-            _evaluate_and_checkpoint(model, self.recipe, self.folder, self.progress)
+            _evaluate_and_checkpoint(model, self.recipe, self.folder, self.progress, self.policy)
             if self.verbose:
                 print(f"[{self.recipe.run_name()}] {self.progress.evaluations[-1]}", flush=True)
         return model._n_updates < self.recipe.gradient_steps
 
 
-def _actor_learns(model: SAC) -> bool:
-    return all(p.requires_grad for p in model.actor.parameters())
+def _vec_env(recipe: GoalAntRecipe, runner: Callable[[np.ndarray], np.ndarray] | None) -> Any:
+    return make_vec_env(lambda: recipe.make_env(runner), n_envs=recipe.n_envs, seed=recipe.seed)
 
 
-def _vec_env(recipe: GoalAntRecipe) -> Any:
-    return make_vec_env(lambda: recipe.make_env(), n_envs=recipe.n_envs, seed=recipe.seed)
-
-
-def _new_model(recipe: GoalAntRecipe) -> _DemonstratedSAC:
-    return _DemonstratedSAC(
+def _new_model(recipe: GoalAntRecipe, env: Any) -> SAC:
+    return SAC(
         "MlpPolicy",
-        _vec_env(recipe),
+        env,
         learning_rate=3e-4,
         buffer_size=recipe.buffer_size,
         learning_starts=recipe.learning_starts,
@@ -363,14 +382,6 @@ def _new_model(recipe: GoalAntRecipe) -> _DemonstratedSAC:
         device="cpu",
         verbose=0,
     )
-
-
-def _attach_demonstrator(model: _DemonstratedSAC, recipe: GoalAntRecipe, experts_dir: Path | None) -> None:
-    from habi_zoo.datagen.ant_expert import AntExpert  # sb3-contrib's TRPO, only for demonstrations
-
-    expert = AntExpert(experts_dir if experts_dir is not None else default_experts_dir())
-    model.demonstrator = SteeredDemonstrator(expert, recipe.n_envs, SteeringSettings())
-    model.demo_noise = recipe.demo_noise
 
 
 def train_goal_ant(
@@ -390,9 +401,10 @@ def train_goal_ant(
     recipe.validate()
     folder = work_root / recipe.run_name()
     folder.mkdir(parents=True, exist_ok=True)
+    runner = load_runner(experts_dir) if recipe.residual_scale else None
     if (folder / PROGRESS_FILE).is_file():
         progress = GoalAntProgress.load(folder)
-        saved = {**progress.recipe, "net_arch": tuple(progress.recipe["net_arch"])}
+        saved = asdict(recipe_of(progress.recipe))
         wanted = asdict(recipe)
         if {k: v for k, v in saved.items() if k != "gradient_steps"} != {
             k: v for k, v in wanted.items() if k != "gradient_steps"
@@ -402,7 +414,7 @@ def train_goal_ant(
                 f"these are {asdict(recipe)}. Delete the folder or use the same settings to resume it."
             )
         progress.recipe = wanted  # the cap may move: it decides when the run stops, not how it trains
-        model = _DemonstratedSAC.load(folder / MODEL_FILE, env=_vec_env(recipe), device="cpu")
+        model = SAC.load(folder / MODEL_FILE, env=_vec_env(recipe, runner), device="cpu")
         model.load_replay_buffer(folder / BUFFER_FILE)
         model._last_obs = None  # saved with the model; None forces a fresh reset
         if verbose:
@@ -411,28 +423,20 @@ def train_goal_ant(
             )
     else:
         progress = GoalAntProgress(recipe=asdict(recipe))
-        model = _new_model(recipe)
-    callback = _EvaluateAndCheckpoint(recipe, folder, progress, on_step)
+        model = _new_model(recipe, _vec_env(recipe, runner))
+    policy = (
+        SacGoalPolicy(model)
+        if runner is None
+        else RunnerGoalPolicy(runner, SacGoalPolicy(model), recipe.residual_scale)
+    )
+    callback = _EvaluateAndCheckpoint(recipe, folder, progress, policy, on_step)
     callback.verbose = int(verbose)
-    if model.num_timesteps < recipe.learning_starts:
-        if recipe.demo_steps:
-            _attach_demonstrator(model, recipe, experts_dir)
-        model.learn(recipe.learning_starts - model.num_timesteps, callback=callback, reset_num_timesteps=False)
-        progress.env_steps = model.num_timesteps
-        save_checkpoint(model, folder, progress)
-    if recipe.bc_steps and not progress.cloned:
-        loss = behaviour_clone(model, recipe.bc_steps, recipe.demo_noise)
-        progress.cloned = True
-        save_checkpoint(model, folder, progress)
-        if verbose:
-            print(f"[{recipe.run_name()}] behaviour-cloned {recipe.bc_steps} steps, loss {loss:.3f}", flush=True)
-    model.demonstrator = None
-    if model._n_updates < recipe.critic_warmup_steps:
-        model.actor.requires_grad_(False)
-    remaining = recipe.gradient_steps - model._n_updates
-    if remaining > 0:
-        model.learn(remaining * recipe.n_envs, callback=callback, reset_num_timesteps=False)
-    _evaluate_and_checkpoint(model, recipe, folder, progress)
+    remaining_env_steps = max(0, recipe.learning_starts - model.num_timesteps) + recipe.n_envs * (
+        recipe.gradient_steps - model._n_updates
+    )
+    if model._n_updates < recipe.gradient_steps:
+        model.learn(remaining_env_steps, callback=callback, reset_num_timesteps=False)
+    _evaluate_and_checkpoint(model, recipe, folder, progress, policy)
     if verbose:
         print(f"[{recipe.run_name()}] done: {progress.evaluations[-1]}", flush=True)
     return model, progress
@@ -443,16 +447,20 @@ class GoalAntFollower:
 
     recoveries = 0
 
-    def __init__(self, maze: Any, act: Callable[[np.ndarray], np.ndarray], switch_radius: float = MAZE_SWITCH_RADIUS):
+    def __init__(self, maze: Any, policy: GoalPolicy, switch_radius: float = MAZE_SWITCH_RADIUS):
         self.route = MazeRoute(maze, switch_radius)
-        self.act = act
+        self.policy = policy
+
+    def _policy_input(self, obs: dict[str, np.ndarray]) -> np.ndarray:
+        here = obs["achieved_goal"]
+        return np.concatenate([obs["observation"], self.route.waypoint(here) - here])
 
     def reset(self, obs: dict[str, np.ndarray]) -> None:
         self.route.plan(obs["achieved_goal"], obs["desired_goal"])
+        self.policy.reset(self._policy_input(obs))
 
     def __call__(self, obs: dict[str, np.ndarray]) -> np.ndarray:
         """The (8,) float32 action for one AntMaze observation dict."""
         if not self.route.is_for(obs["desired_goal"]):
             self.reset(obs)
-        here = obs["achieved_goal"]
-        return self.act(np.concatenate([obs["observation"], self.route.waypoint(here) - here]))
+        return self.policy(self._policy_input(obs))

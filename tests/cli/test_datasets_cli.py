@@ -71,7 +71,7 @@ def test_generate_then_info_and_list(tmp_path: Path) -> None:
         (("datasets", "info", "maze2d-large"), "minari download D4RL/pointmaze/large-v2"),
         (("datasets", "generate", "kitchen-partial"), "human VR demonstrations"),
         (("nonsense",), "unknown command 'nonsense'"),
-        (("datasets", "train-ant", "--bc-steps", "10"), "need demo_steps=True"),
+        (("datasets", "train-ant", "--residual-scale", "3"), "residual_scale must lie in [0, 2]"),
     ],
 )
 def test_bad_input_is_a_clear_error(tmp_path: Path, args: tuple[str, ...], message: str) -> None:

@@ -13,10 +13,12 @@ from habi_zoo.datagen.goal_ant import (
     GoalAntFollower,
     GoalAntRecipe,
     GoalReachAnt,
-    SteeredDemonstrator,
-    behaviour_clone,
-    deterministic_actor,
+    RunnerGoalPolicy,
+    RunnerResidual,
+    SacGoalPolicy,
     goal_reach_rate,
+    load_goal_policy,
+    recipe_of,
     train_goal_ant,
 )
 from habi_zoo.envs.make_env import make_env
@@ -76,8 +78,13 @@ def test_an_ant_on_its_back_ends_the_episode_unless_told_otherwise() -> None:
 def test_recipes_are_checked() -> None:
     with pytest.raises(ValueError, match="n_envs"):
         GoalAntRecipe(n_envs=0).validate()
-    with pytest.raises(ValueError, match="demo_steps"):
-        GoalAntRecipe(bc_steps=10).validate()
+    with pytest.raises(ValueError, match="residual_scale"):
+        GoalAntRecipe(residual_scale=-0.1).validate()
+    with pytest.raises(ValueError, match="needs the runner"):
+        GoalAntRecipe(residual_scale=0.5).make_env()
+    with pytest.raises(ValueError, match="does not know"):
+        recipe_of({**TINY.__dict__, "demo_steps": True})
+    assert recipe_of({k: v for k, v in TINY.__dict__.items() if k != "residual_scale"}) == TINY
 
 
 def test_a_run_killed_mid_way_resumes_from_its_folder_and_trains_nothing_twice(tmp_path: Path) -> None:
@@ -104,71 +111,115 @@ def test_a_run_killed_mid_way_resumes_from_its_folder_and_trains_nothing_twice(t
         train_goal_ant(GoalAntRecipe(**{**TINY.__dict__, "gamma": 0.9}), tmp_path, verbose=False)
 
 
-def test_behaviour_cloning_moves_the_actors_mean_to_the_demonstrated_action(tmp_path: Path) -> None:
-    model, _ = train_goal_ant(GoalAntRecipe(**{**TINY.__dict__, "gradient_steps": 1}), tmp_path, verbose=False)
-    buffer = model.replay_buffer
-    assert buffer is not None
-    demonstrated = np.linspace(-0.6, 0.6, 8, dtype=np.float32)
-    buffer.actions[: buffer.size()] = demonstrated
-    act = deterministic_actor(model)
-    states = buffer.observations[:16, 0]
+def _turning_runner(state: np.ndarray) -> np.ndarray:
+    """A stand-in runner whose action depends on the frame it is shown (the torso's quaternion)."""
+    return np.clip(np.r_[state[1:5], -state[1:5]], -1.0, 1.0).astype(np.float32)
 
-    def error() -> float:
-        return float(np.mean([np.abs(act(s) - demonstrated).max() for s in states]))
 
-    before = error()
-    behaviour_clone(model, steps=600, std=0.2, batch_size=32)
-    assert error() < 0.4 * before
-    _, log_std, _ = model.actor.get_action_dist_params(torch.as_tensor(states))
-    assert float(log_std.mean().detach()) == pytest.approx(math.log(0.2), abs=0.3)
+def test_a_residual_env_plays_the_runner_plus_the_scaled_correction() -> None:
+    plain = GoalReachAnt()
+    residual = RunnerResidual(GoalReachAnt(), _turning_runner, scale=0.5)
+    runner = RunnerGoalPolicy(_turning_runner)
+    goal = {"goal": np.array([0.0, 4.0])}
+    obs, _ = residual.reset(seed=0, options=goal)
+    same, _ = plain.reset(seed=0, options=goal)
+    runner.reset(obs)
+    np.testing.assert_array_equal(obs, same)
+    correction = np.linspace(-1.0, 1.0, 8, dtype=np.float32)
+    for _ in range(5):
+        played = np.clip(runner.base(same) + 0.5 * correction, -1.0, 1.0).astype(np.float32)
+        obs, reward, *_ = residual.step(correction)
+        same, expected, *_ = plain.step(played)
+        np.testing.assert_allclose(obs, same, atol=1e-6)
+        assert reward == pytest.approx(expected)
+    plain.close()
+    residual.close()
+
+
+def test_a_runner_with_a_residual_adds_its_scaled_action_and_resets_both() -> None:
+    resets: list[np.ndarray] = []
+
+    class Constant:
+        def reset(self, obs: np.ndarray) -> None:
+            resets.append(obs)
+
+        def __call__(self, obs: np.ndarray) -> np.ndarray:
+            return np.full(8, 0.4, dtype=np.float32)
+
+    bare, corrected = RunnerGoalPolicy(_turning_runner), RunnerGoalPolicy(_turning_runner, Constant(), scale=0.5)
+    obs, _ = GoalReachAnt().reset(seed=0, options={"goal": np.array([3.0, 3.0])})
+    bare.reset(obs)
+    corrected.reset(obs)
+    assert len(resets) == 1
+    np.testing.assert_allclose(corrected(obs), np.clip(bare(obs) + 0.2, -1.0, 1.0), atol=1e-6)
+
+
+def test_a_snapshot_loads_as_its_runs_policy(tmp_path: Path) -> None:
+    train_goal_ant(TINY, tmp_path, verbose=False)
+    snapshot = tmp_path / TINY.run_name() / "snapshots" / "step-00000060.zip"
+    policy = load_goal_policy(snapshot)
+    assert isinstance(policy, SacGoalPolicy)
+    obs, _ = GoalReachAnt().reset(seed=0)
+    policy.reset(obs)
+    action = policy(obs)
+    assert action.shape == (8,) and np.all(np.abs(action) <= 1.0)
 
 
 def test_the_maze_follower_shows_the_policy_the_offset_to_the_next_waypoint() -> None:
     env = make_env("antmaze-medium-play")
     seen: list[np.ndarray] = []
+    resets: list[np.ndarray] = []
 
-    def policy(x: np.ndarray) -> np.ndarray:
-        seen.append(x)
-        return np.zeros(8, dtype=np.float32)
+    class Recorder:
+        def reset(self, x: np.ndarray) -> None:
+            resets.append(x)
 
-    follower = GoalAntFollower(env.unwrapped.maze, policy)
+        def __call__(self, x: np.ndarray) -> np.ndarray:
+            seen.append(x)
+            return np.zeros(8, dtype=np.float32)
+
+    follower = GoalAntFollower(env.unwrapped.maze, Recorder())
     obs, _ = env.reset(seed=3)
     action = follower(obs)
     assert action.shape == (8,) and seen[0].shape == (GOAL_ANT_OBS_DIM,)
+    assert len(resets) == 1
     np.testing.assert_array_equal(seen[0][:27], obs["observation"])
     np.testing.assert_allclose(seen[0][27:], follower.route.waypoints[0] - obs["achieved_goal"])
     env.close()
 
 
 @needs_trpo
-def test_the_demonstrator_runs_each_env_toward_its_own_goal() -> None:
+@pytest.mark.parametrize("goal", [(0.0, 30.0), (30.0, 0.0)])
+def test_the_steered_runner_runs_toward_its_goal(goal: tuple[float, float]) -> None:
     from habi_zoo.datagen.ant_expert import AntExpert
     from habi_zoo.datagen.ant_steering import SteeringSettings
 
-    goals = [np.array([0.0, 30.0]), np.array([30.0, 0.0])]
-    envs = [GoalReachAnt(terminate_on_fall=False) for _ in goals]
-    obs = np.stack(
-        [env.reset(seed=i, options={"goal": g})[0] for i, (env, g) in enumerate(zip(envs, goals, strict=True))]
-    )
-    demonstrator = SteeredDemonstrator(AntExpert(EXPERTS), 2, SteeringSettings(heading_rate_deg=10.0))
-    assert [abs(body_yaw(o[:27])) < 0.5 for o in obs] == [True, True]
-    starts = [env.ant.data.qpos[:2].copy() for env in envs]
+    env = GoalReachAnt(terminate_on_fall=False)
+    obs, _ = env.reset(seed=0, options={"goal": np.array(goal)})
+    runner = RunnerGoalPolicy(AntExpert(EXPERTS), settings=SteeringSettings(heading_rate_deg=10.0))
+    runner.reset(obs)
+    assert abs(body_yaw(obs[:27]) - runner.steer.heading) < 1e-9
+    start = env.ant.data.qpos[:2].copy()
     for _ in range(150):
-        actions = demonstrator(obs)
-        obs = np.stack([env.step(a)[0] for env, a in zip(envs, actions, strict=True)])
-    for env, start, goal in zip(envs, starts, goals, strict=True):
-        d_x, d_y = env.ant.data.qpos[:2] - start
-        bearing = math.degrees(math.atan2(goal[1] - start[1], goal[0] - start[0]))
-        assert math.hypot(d_x, d_y) > 3.0
-        assert abs((math.degrees(math.atan2(d_y, d_x)) - bearing + 180) % 360 - 180) < 20.0
-        env.close()
+        obs, *_ = env.step(runner(obs))
+    d_x, d_y = env.ant.data.qpos[:2] - start
+    bearing = math.degrees(math.atan2(goal[1] - start[1], goal[0] - start[0]))
+    assert math.hypot(d_x, d_y) > 3.0
+    assert abs((math.degrees(math.atan2(d_y, d_x)) - bearing + 180) % 360 - 180) < 20.0
+    env.close()
 
 
 def test_an_ant_that_does_nothing_reaches_no_goal_and_closes_no_distance() -> None:
     calls: list[int] = []
-    score = goal_reach_rate(
-        lambda obs: np.zeros(8, dtype=np.float32), episodes=3, seed=0, max_steps=30, new_episode=lambda: calls.append(1)
-    )
+
+    class Idle:
+        def reset(self, obs: np.ndarray) -> None:
+            calls.append(1)
+
+        def __call__(self, obs: np.ndarray) -> np.ndarray:
+            return np.zeros(8, dtype=np.float32)
+
+    score = goal_reach_rate(Idle(), episodes=3, seed=0, max_steps=30)
     assert calls == [1, 1, 1]
     assert score["success"] == 0.0 and score["fell"] == 0.0 and math.isnan(score["mean_steps"])
     assert abs(score["mean_closed_m"]) < 0.2

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import json
 import math
+import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -167,8 +168,10 @@ class GoalAntProgress:
     recipe: dict[str, Any]
     gradient_steps: int = 0
     env_steps: int = 0
+    train_seconds: float = 0.0
+    """Wall-clock seconds of training (evaluations included) over every segment of the run."""
     evaluations: list[dict[str, float]] = field(default_factory=list)
-    """``{"gradient_steps", "env_steps", **goal_reach_rate(...)}`` per evaluation."""
+    """``{"gradient_steps", "env_steps", "train_seconds", **goal_reach_rate(...)}`` per evaluation."""
 
     def save(self, folder: Path) -> None:
         atomic_write_text(folder / PROGRESS_FILE, json.dumps(asdict(self), indent=2))
@@ -329,7 +332,14 @@ def _evaluate_and_checkpoint(
     if progress.evaluations and progress.evaluations[-1]["gradient_steps"] >= model._n_updates:
         return
     score = goal_reach_rate(policy, recipe.eval_episodes, seed=10_000)
-    progress.evaluations.append({"gradient_steps": model._n_updates, "env_steps": model.num_timesteps, **score})
+    progress.evaluations.append(
+        {
+            "gradient_steps": model._n_updates,
+            "env_steps": model.num_timesteps,
+            "train_seconds": round(progress.train_seconds, 1),
+            **score,
+        }
+    )
     (folder / SNAPSHOT_DIR).mkdir(exist_ok=True)
     model.save(folder / SNAPSHOT_DIR / f"step-{model._n_updates:08d}.zip")
     save_checkpoint(model, folder, progress)
@@ -347,6 +357,13 @@ class _EvaluateAndCheckpoint(BaseCallback):
         super().__init__()
         self.recipe, self.folder, self.progress, self.policy = recipe, folder, progress, policy
         self.on_step_hook = on_step
+        self._clock = time.perf_counter()
+
+    def tick(self) -> None:
+        """Add the seconds since the last tick to the run's training time."""
+        now = time.perf_counter()
+        self.progress.train_seconds += now - self._clock
+        self._clock = now
 
     def _on_step(self) -> bool:
         model = self.model
@@ -355,6 +372,7 @@ class _EvaluateAndCheckpoint(BaseCallback):
         if self.on_step_hook is not None:
             self.on_step_hook(model._n_updates)
         if model._n_updates and model._n_updates % self.recipe.eval_every == 0:
+            self.tick()
             _evaluate_and_checkpoint(model, self.recipe, self.folder, self.progress, self.policy)
             if self.verbose:
                 print(f"[{self.recipe.run_name()}] {self.progress.evaluations[-1]}", flush=True)
@@ -436,6 +454,7 @@ def train_goal_ant(
     )
     if model._n_updates < recipe.gradient_steps:
         model.learn(remaining_env_steps, callback=callback, reset_num_timesteps=False)
+    callback.tick()
     _evaluate_and_checkpoint(model, recipe, folder, progress, policy)
     if verbose:
         print(f"[{recipe.run_name()}] done: {progress.evaluations[-1]}", flush=True)

@@ -104,6 +104,7 @@ def test_a_run_killed_mid_way_resumes_from_its_folder_and_trains_nothing_twice(t
     model, progress = train_goal_ant(TINY, tmp_path, verbose=False)
     assert model._n_updates == TINY.gradient_steps == progress.gradient_steps
     assert [e["gradient_steps"] for e in progress.evaluations] == [30, 60]
+    assert 0 < progress.evaluations[0]["train_seconds"] < progress.evaluations[1]["train_seconds"]
     assert sorted(p.name for p in (folder / "snapshots").iterdir()) == ["step-00000030.zip", "step-00000060.zip"]
     # resumed at 30: the env steps are those of one run, not of 30 steps trained twice
     assert progress.env_steps <= TINY.learning_starts + TINY.n_envs * (TINY.gradient_steps + 2)

@@ -442,11 +442,7 @@ def train_goal_ant(
     else:
         progress = GoalAntProgress(recipe=asdict(recipe))
         model = _new_model(recipe, _vec_env(recipe, runner))
-    policy = (
-        SacGoalPolicy(model)
-        if runner is None
-        else RunnerGoalPolicy(runner, SacGoalPolicy(model), recipe.residual_scale)
-    )
+    policy = goal_policy(model, recipe, runner)
     callback = _EvaluateAndCheckpoint(recipe, folder, progress, policy, on_step)
     callback.verbose = int(verbose)
     remaining_env_steps = max(0, recipe.learning_starts - model.num_timesteps) + recipe.n_envs * (

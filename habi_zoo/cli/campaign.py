@@ -1,4 +1,4 @@
-"""``habi-zoo campaign {run,status,plot,bundle} SPEC``: long resumable runs from a YAML campaign file."""
+"""``habi-zoo campaign {run,status,plot,bundle,habit} SPEC``: long resumable runs from a YAML campaign file."""
 
 from __future__ import annotations
 
@@ -13,6 +13,7 @@ from habi_zoo.distributed.campaign import run_campaign_on_ray
 from habi_zoo.runs.campaign import (
     CampaignFailed,
     bundle_latest,
+    habitize,
     load_campaign,
     plot_curves,
     run_campaign,
@@ -22,14 +23,19 @@ from habi_zoo.runs.campaign import (
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="habi-zoo campaign", description=__doc__.splitlines()[0])
-    parser.add_argument("action", choices=["run", "status", "plot", "bundle"])
+    parser.add_argument("action", choices=["run", "status", "plot", "bundle", "habit"])
     parser.add_argument("spec", type=Path, help="the campaign's YAML file, e.g. campaigns/locomotion.yml")
     parser.add_argument("-f", "--log-folder", type=Path, help="run folders (default: the spec's log_folder)")
     parser.add_argument("--jobs", type=int, default=2, help="run: runs trained at once, one process each")
     parser.add_argument("--address", help="run: on the Ray cluster at this address ('auto', host:port)")
-    parser.add_argument("--only", nargs="*", default=[], metavar="NAME", help="run, bundle: only these runs (dql-TASK)")
+    parser.add_argument(
+        "--only", nargs="*", default=[], metavar="NAME", help="run, bundle, habit: only these (dql-TASK)"
+    )
     parser.add_argument("--out", type=Path, default=Path("docs/figures"), help="plot: where the PNGs go")
     parser.add_argument("--json", action="store_true", help="status: print the rows as JSON")
+    parser.add_argument(
+        "--habit", action="store_true", help="bundle: retrain the habit too when the teacher is bundled"
+    )
     return parser
 
 
@@ -43,7 +49,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             run_campaign(campaign, jobs=args.jobs, only=args.only)
         elif args.action == "bundle":
             for run in campaign.select(args.only):
-                bundle_latest(campaign, run)
+                bundle_latest(campaign, run, with_habit=args.habit)
+        elif args.action == "habit":
+            for run in campaign.select(args.only):
+                habitize(campaign, run)
         elif args.action == "status":
             rows = [run_status(campaign, run) for run in campaign.runs]
             print(json.dumps(rows, indent=2) if args.json else format_status(rows))

@@ -416,17 +416,24 @@ def _bundle_if_better(campaign: Campaign, run: CampaignRun, step: int, report: C
     return outcome
 
 
-def bundle_latest(campaign: Campaign, run: CampaignRun, report: Callable[[str], None] = print) -> dict[str, Any]:
+def bundle_latest(
+    campaign: Campaign, run: CampaignRun, report: Callable[[str], None] = print, with_habit: bool = False
+) -> dict[str, Any]:
     """Bundle a run that is still training at its latest curve point, when that beats the bundled file.
 
-    Only the teacher: its habit is retrained when the run finishes. The run's folder is untouched,
-    so the campaign goes on from it.
+    The run's folder is untouched, so the campaign goes on from it. The habit is retrained when the
+    run finishes, or now with ``with_habit`` if the teacher was bundled.
     """
+    if with_habit and run.habit is None:
+        raise ValueError(f"{run.name} has no habit in the campaign file (its 'habit' key is null)")
     points = read_curve(curve_path(campaign, run))
     step = _current_step(campaign, run)
     if not any(p["step"] == step for p in points):
         raise ValueError(f"{run.name} has no curve point at its current step {step}: run the campaign first")
-    return _bundle_if_better(campaign, run, step, report)
+    outcome = _bundle_if_better(campaign, run, step, report)
+    if outcome["bundled"] and with_habit:
+        outcome["habit"] = habitize(campaign, run, report)
+    return outcome
 
 
 def _finish(
@@ -436,7 +443,7 @@ def _finish(
     the habit of a bundled teacher."""
     outcome = {"reason": reason, **_bundle_if_better(campaign, run, step, report)}
     if outcome["bundled"] and run.habit is not None:
-        outcome["habit"] = _habitize(campaign, run, report)
+        outcome["habit"] = habitize(campaign, run, report)
     return outcome
 
 
@@ -454,9 +461,15 @@ def habit_entry(run: CampaignRun) -> str:
     return names[0]
 
 
-def _habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None]) -> dict[str, Any]:
-    """Train HI from the newly bundled teacher; bundle it when it beats the bundled habit."""
-    habit = dict(run.habit or {})
+def habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None] = print) -> dict[str, Any]:
+    """Train HI (the campaign's habit recipe) from ``run``'s bundled teacher; bundle it when it beats
+    the bundled habit. Returns ``{"final": eval row, "bundled": bool}``."""
+    if run.habit is None:
+        raise ValueError(f"{run.name} has no habit in the campaign file (its 'habit' key is null)")
+    entry = load_registry().get(run.name)
+    if entry is None or entry.status != "bundled":
+        raise ValueError(f"{run.name} has no bundled teacher to habitize: bundle one first")
+    habit = dict(run.habit)
     teacher = str(resolve(run.name))
     started = time.perf_counter()
     final = train(

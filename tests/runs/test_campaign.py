@@ -177,6 +177,51 @@ def test_a_run_still_training_bundles_its_latest_point_and_trains_on(
     assert load_registry(registry)["dql-maze2d-umaze"].sha256 == entry.sha256
 
 
+def test_habit_trains_from_the_bundled_teacher_and_bundles_a_better_habit(
+    umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from habi_zoo import HI
+    from habi_zoo.runs.campaign import habitize
+
+    registry = _registry(tmp_path, monkeypatch, bundled_score=0.0)
+    entries = load_registry(registry)
+    entries["hi-dql-maze2d-umaze"].results = {"normalized_score": -1000.0, "normalized_score_se": 1.0}
+    save_registry(entries, registry)
+    monkeypatch.setenv("HABI_ZOO_CACHE", str(tmp_path / "cache"))
+    habit = {"n_timesteps": 20, "hyperparameters": {"max_states": 64, "batch_size": 32}}
+    campaign = load_campaign(_spec(tmp_path, habit=habit), curves_dir=tmp_path / "zoo" / "curves")
+    [run] = campaign.runs
+    reports: list[str] = []
+    outcome = habitize(campaign, run, reports.append)
+    assert outcome["bundled"] and outcome["final"]["episodes"] == 4, reports
+    entry = load_registry(registry)["hi-dql-maze2d-umaze"]
+    assert entry.sha256 == sha256_file(tmp_path / "zoo" / "hi-dql-maze2d-umaze.zip")  # beside the copy
+    assert entry.budget is not None and entry.budget["teacher"] == "dql-maze2d-umaze"
+    assert HI.load(tmp_path / "zoo" / "hi-dql-maze2d-umaze.zip").num_timesteps == 20
+    [main] = json.loads((tmp_path / "zoo" / "evals" / "hi-dql-maze2d-umaze.json").read_text())
+    assert main["normalized_score"] == pytest.approx(entry.results["normalized_score"], abs=1e-3)
+    again = habitize(campaign, run, reports.append)  # a habit of the same recipe is no clear gain
+    assert not again["bundled"] and load_registry(registry)["hi-dql-maze2d-umaze"].sha256 == entry.sha256
+
+    without = _spec(tmp_path)  # habit: null
+    refused = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "habi_zoo",
+            "campaign",
+            "habit",
+            str(without),
+            "--only",
+            "dql-maze2d-umaze",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert refused.returncode == 2 and "has no habit in the campaign file" in refused.stderr
+
+
 def test_stop_rules_and_the_bundle_margin() -> None:
     run = CampaignRun("dql", "hopper-medium", step_cap=100, target=80.0, eval_every=10, min_steps=30)
 

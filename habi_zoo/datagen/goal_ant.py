@@ -20,7 +20,6 @@ Two departures, both recorded in the recipe:
 
 from __future__ import annotations
 
-import json
 import math
 import time
 from collections.abc import Callable
@@ -37,16 +36,14 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.noise import NormalActionNoise
 
-from habi_zoo.common.files import atomic_write_text
 from habi_zoo.datagen.ant_route import MazeRoute
 from habi_zoo.datagen.ant_state import UPRIGHT_MIN, body_yaw, upright
 from habi_zoo.datagen.ant_steering import SteeredAnt, SteeringSettings
 from habi_zoo.datagen.experts import default_experts_dir
-from habi_zoo.datagen.sac_medium import BUFFER_FILE, MODEL_FILE, save_checkpoint
+from habi_zoo.datagen.sac_medium import BUFFER_FILE, MODEL_FILE, PROGRESS_FILE, RunProgress, save_checkpoint
 
 GOAL_ANT_OBS_DIM = 29
 """The policy's input: the 27-d ant state, then the goal's (x, y) offset from the torso."""
-PROGRESS_FILE = "progress.json"
 SNAPSHOT_DIR = "snapshots"
 MAZE_SWITCH_RADIUS = 0.45
 """Minari's antmaze waypoint switch radius, also AntMaze's success radius (metres)."""
@@ -162,7 +159,7 @@ class GoalAntRecipe:
 
 
 @dataclass
-class GoalAntProgress:
+class GoalAntProgress(RunProgress):
     """What a run has done: written last at each checkpoint."""
 
     recipe: dict[str, Any]
@@ -172,13 +169,6 @@ class GoalAntProgress:
     """Wall-clock seconds of training (evaluations included) over every segment of the run."""
     evaluations: list[dict[str, float]] = field(default_factory=list)
     """``{"gradient_steps", "env_steps", "train_seconds", **goal_reach_rate(...)}`` per evaluation."""
-
-    def save(self, folder: Path) -> None:
-        atomic_write_text(folder / PROGRESS_FILE, json.dumps(asdict(self), indent=2))
-
-    @classmethod
-    def load(cls, folder: Path) -> GoalAntProgress:
-        return cls(**json.loads((folder / PROGRESS_FILE).read_text()))
 
 
 class GoalPolicy(Protocol):

@@ -26,7 +26,7 @@ import shutil
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any, Protocol, cast
+from typing import Any, Self, cast
 
 import gymnasium as gym
 import numpy as np
@@ -98,8 +98,19 @@ STOP_FIELDS = ("stop_return", "stop_window", "select_episodes", "max_steps")
 """Recipe fields that decide only when a run stops, not how it trains: a run may resume under new ones."""
 
 
+class RunProgress:
+    """A dataclass of what a run has done, kept as ``PROGRESS_FILE`` in the run's folder."""
+
+    def save(self, folder: Path) -> None:
+        atomic_write_text(folder / PROGRESS_FILE, json.dumps(asdict(cast(Any, self)), indent=2))
+
+    @classmethod
+    def load(cls, folder: Path) -> Self:
+        return cls(**json.loads((folder / PROGRESS_FILE).read_text()))
+
+
 @dataclass
-class SacProgress:
+class SacProgress(RunProgress):
     """What a run has done so far: written beside each checkpoint."""
 
     recipe: dict[str, Any]
@@ -120,13 +131,6 @@ class SacProgress:
     """Replay-buffer transitions stored when that snapshot was taken (the medium-replay size)."""
     stop_rule_changes: list[dict[str, Any]] = field(default_factory=list)
     """``{"step", "from", "to"}`` each time the run was resumed under other stop settings."""
-
-    def save(self, folder: Path) -> None:
-        atomic_write_text(folder / PROGRESS_FILE, json.dumps(asdict(self), indent=2))
-
-    @classmethod
-    def load(cls, folder: Path) -> SacProgress:
-        return cls(**json.loads((folder / PROGRESS_FILE).read_text()))
 
 
 @dataclass(frozen=True)
@@ -267,13 +271,7 @@ def replay_buffer_of(model: SAC) -> ReplayBuffer:
     return model.replay_buffer
 
 
-class RunRecord(Protocol):
-    """A run's progress, written into its folder."""
-
-    def save(self, folder: Path) -> None: ...
-
-
-def save_checkpoint(model: OffPolicyAlgorithm, folder: Path, progress: RunRecord) -> None:
+def save_checkpoint(model: OffPolicyAlgorithm, folder: Path, progress: RunProgress) -> None:
     """Model, replay buffer, then progress: the progress file is written last, so it never
     points at a checkpoint that is not complete."""
     tmp_model = folder / ("tmp-" + MODEL_FILE)

@@ -897,15 +897,20 @@ checkpoints:
       eval_sampling_steps: 10
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
     results:
-      normalized_score: 0.5
-      normalized_score_se: 0.35
-      mean_return: 0.02
-      return_se: 0.014
+      normalized_score: 1.0
+      normalized_score_se: 0.49
+      paper_score: 1.0
+      paper_score_se: 0.49
+      paper_metric: sub-tasks done x 25
+      mean_return: 0.04
+      return_se: 0.02
       success_rate: null
       episodes: 100
-      decisions_per_second: 40.9
+      decisions_per_second: 16.4
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 10
         sampling_steps: 10

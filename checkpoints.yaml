@@ -718,15 +718,20 @@ checkpoints:
       eval_sampling_steps: 10
       machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread, two or three jobs at once
     results:
-      normalized_score: 13.832
-      normalized_score_se: 4.78
-      mean_return: 65.95
-      return_se: 16.37
-      success_rate: 0.21
+      normalized_score: 22.23
+      normalized_score_se: 3.549
+      paper_score: 84.822
+      paper_score_se: 8.57
+      paper_metric: steps after the first arrival, on D4RL maze2d-medium-v1's references
+      mean_return: 94.71
+      return_se: 12.152
+      success_rate: 0.55
       episodes: 100
-      decisions_per_second: 51.7
+      decisions_per_second: 14.4
       seed: 0
       n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 10
         sampling_steps: 10

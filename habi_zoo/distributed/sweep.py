@@ -26,12 +26,15 @@ import numpy as np
 import torch
 
 from habi_zoo.algos import algorithm_class, load_model
+from habi_zoo.algos.hi import HI
+from habi_zoo.algos.hi.labeling import LabelingJob
+from habi_zoo.algos.hi.sharded_labeling import label_on_ray
 from habi_zoo.algos.hyperparams import load_hyperparams, parse_overrides
 from habi_zoo.common.files import atomic_write_text
 from habi_zoo.common.ray_runtime import connect, job_resources
 from habi_zoo.evaluation import evaluate, model_scores, paper_scores
 from habi_zoo.runs.folders import final_model, remove_unconfigured_runs, run_dirs
-from habi_zoo.runs.train import TrainRequest, train
+from habi_zoo.runs.train import TrainRequest, new_model, train
 
 
 class JobConfigError(ValueError):
@@ -196,6 +199,38 @@ def prepare_job_folder(root: Path, job: SweepJob) -> tuple[Path, dict[str, Any] 
     return folder, json.loads(result_path.read_text()) if result_path.is_file() else None
 
 
+def shared_labelings(jobs: Sequence[SweepJob]) -> list[tuple[LabelingJob, str, int]]:
+    """The label caches of the HI jobs that name their teacher: (labeling, teacher, jobs reading it).
+
+    Seeds differ in HI's weights, not in its labels, so one cache serves every seed. The sweep
+    fills each on all its workers before the jobs start, instead of every job labeling the same
+    chunks at once. A job whose model cannot be built is left to report its own error.
+    """
+    found: dict[Path, tuple[LabelingJob, str, int]] = {}
+    for job in jobs:
+        if job.algo != "hi" or not job.teacher:
+            continue
+        teacher = job.teacher.format(task=job.task, seed=job.seed)
+        try:
+            request = TrainRequest(
+                "hi",
+                job.task,
+                hyperparameters=parse_overrides(job.hp),
+                profile=job.profile,
+                seed=job.seed,
+                teacher=teacher,
+            )
+            habit = new_model(request)
+        except (LookupError, ValueError, FileNotFoundError):
+            continue
+        assert isinstance(habit, HI)
+        labeling = habit.labeling_job()
+        if labeling.folder is not None:
+            readers = found[labeling.folder][2] + 1 if labeling.folder in found else 1
+            found[labeling.folder] = (labeling, teacher, readers)
+    return list(found.values())
+
+
 def run_sweep(
     jobs: Sequence[SweepJob],
     root: Path,
@@ -205,7 +240,10 @@ def run_sweep(
     max_retries: int = 3,
     report: Callable[[str], None] = print,
 ) -> SweepOutcome:
-    """Run every unfinished job on Ray, report each as it finishes, write results.md and results.json."""
+    """Run every unfinished job on Ray, report each as it finishes, write results.md and results.json.
+
+    The labels HI jobs share (:func:`shared_labelings`) are made first, on all of Ray's workers.
+    """
     root.mkdir(parents=True, exist_ok=True)
     outcome = SweepOutcome()
     todo: list[tuple[SweepJob, Path]] = []
@@ -220,6 +258,11 @@ def run_sweep(
         report(f"{outcome.skipped} of {len(jobs)} jobs already finished under {root}; skipping them")
     if todo:
         ray = connect(address)
+        for labeling, teacher, readers in shared_labelings([job for job, _ in todo]):
+            missing = len(labeling.missing_chunks())
+            if missing:
+                report(f"labeling {missing} chunks with {teacher} on every worker first ({readers} job(s) read them)")
+                label_on_ray(labeling, teacher, address=address)
         remote = ray.remote(run_job).options(
             **job_resources(cpus_per_job, gpus_per_job),
             max_retries=max_retries,

@@ -112,9 +112,7 @@ def _resumed_run(
 def _new_run(
     request: TrainRequest, cls: type[OfflineAlgorithm], task: str
 ) -> tuple[Path, dict[str, Any], OfflineAlgorithm | None]:
-    kwargs, zoo = split_zoo_keys(load_hyperparams(request.algo, task, cls.config_class, request.profile))
-    kwargs.update(request.hyperparameters)
-    cls.config_class.from_kwargs(kwargs)  # unknown or invalid values fail before anything is written
+    kwargs, zoo = _profile_hyperparameters(request, cls, task)
     budget = request.n_timesteps or int(zoo["n_timesteps"])
     config: dict[str, Any] = {
         "algo": request.algo,
@@ -161,17 +159,48 @@ def _model_for(
         model = trained
         print(f"continuing {config['trained_agent']['checkpoint']} from step {model.num_timesteps} in {run_dir}")
     else:
-        teacher = (
-            {"teacher": config["teacher"], "teacher_name": Path(config["teacher"]).stem}
-            if cls.learns_from_teacher
-            else {}
-        )
-        return cls(
-            "MlpPolicy", task, seed=config["seed"], device=config["device"], **teacher, **config["hyperparameters"]
-        )
+        return _untrained(cls, task, config["seed"], config["device"], config["hyperparameters"], config["teacher"])
     if cls.learns_from_teacher:
         model.set_teacher(config["teacher"])  # type: ignore[attr-defined]
     return model
+
+
+def new_model(request: TrainRequest) -> OfflineAlgorithm:
+    """The untrained model a new run of ``request`` starts from; nothing is written.
+
+    For HI, what its labels will be is then known before training (``labeling_job()``).
+    """
+    task = get_task(request.task).name
+    cls = algorithm_class(request.algo)
+    kwargs, zoo = _profile_hyperparameters(request, cls, task)
+    teacher = None
+    if cls.learns_from_teacher:
+        teacher = request.teacher or _default_teacher(request, zoo.get("teacher_algo"), task)
+    return _untrained(cls, task, request.seed, request.device, kwargs, teacher)
+
+
+def _profile_hyperparameters(
+    request: TrainRequest, cls: type[OfflineAlgorithm], task: str
+) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The model's keyword arguments (the YAML profile, then the request's overrides) and the zoo keys."""
+    kwargs, zoo = split_zoo_keys(load_hyperparams(request.algo, task, cls.config_class, request.profile))
+    kwargs.update(request.hyperparameters)
+    cls.config_class.from_kwargs(kwargs)  # unknown or invalid values fail before anything is written
+    return kwargs, zoo
+
+
+def _untrained(
+    cls: type[OfflineAlgorithm],
+    task: str,
+    seed: int,
+    device: str,
+    hyperparameters: dict[str, Any],
+    teacher: str | None,
+) -> OfflineAlgorithm:
+    extra: dict[str, Any] = {}
+    if cls.learns_from_teacher and teacher:
+        extra = {"teacher": teacher, "teacher_name": Path(teacher).stem}
+    return cls("MlpPolicy", task, seed=seed, device=device, **extra, **hyperparameters)
 
 
 def _default_teacher(request: TrainRequest, teacher_algo: str | None, task: str) -> str:

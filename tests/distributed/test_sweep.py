@@ -9,9 +9,11 @@ from typing import Any
 import numpy as np
 import pytest
 
+from habi_zoo import DQL
 from habi_zoo.algos import load_model
-from habi_zoo.distributed.sweep import SweepJob, aggregate, run_sweep
+from habi_zoo.distributed.sweep import SweepJob, aggregate, run_sweep, shared_labelings
 from habi_zoo.evaluation import evaluate, normalized_score
+from tests.algos.dql.helpers import TINY
 
 TINY_HP = ("hidden_sizes=[16,16]", "critic_hidden_sizes=[16,16]", "batch_size=32", "ema_start=10", "n_candidates=4")
 
@@ -90,3 +92,34 @@ def test_a_job_with_bad_input_fails_once_and_the_others_finish(local_ray: Any, t
     assert "no_such_key" in outcome.failures[0][1]
     assert (tmp_path / bad.folder_name / "attempts.jsonl").read_text().count("\n") == 1  # not retried
     assert "FAILED: dql-maze2d-umaze-seed1" in (tmp_path / "results.md").read_text()
+
+
+def test_hi_seeds_sharing_a_teacher_label_once_on_every_worker_before_they_train(
+    local_ray: Any, tmp_path: Path
+) -> None:
+    teacher = DQL("MlpPolicy", "maze2d-umaze", seed=0, **TINY).learn(20, log_interval=0)
+    teacher.save(tmp_path / "dql-maze2d-umaze")
+    hp = ("latent_dim=8", "hidden_size=16", "batch_size=32", "label_candidates=4", "label_stored=2")
+    hp += ("max_states=96", "label_batch_size=16")
+    settings: dict[str, Any] = {"n_timesteps": 20, "hp": hp, "episodes": 1, "save_freq": 10}
+    jobs = [
+        SweepJob(algo="hi", task="maze2d-umaze", seed=s, teacher=str(tmp_path / "dql-{task}.zip"), **settings)
+        for s in (0, 1)
+    ]
+    [(labeling, _, readers)] = shared_labelings(jobs)  # one cache for both seeds
+    assert readers == 2 and labeling.folder is not None and len(labeling.missing_chunks()) == 6
+    lines: list[str] = []
+    outcome = run_sweep(jobs, tmp_path / "sweep", report=lines.append)
+    assert not outcome.failures and len(outcome.results) == 2
+    assert [line for line in lines if line.startswith("labeling")] == [
+        f"labeling 6 chunks with {tmp_path / 'dql-maze2d-umaze.zip'} on every worker first (2 job(s) read them)"
+    ]
+    chunks = sorted(labeling.folder.glob("chunk_*.safetensors"))
+    assert len(chunks) == 6 and labeling.missing_chunks() == []
+    started = min(
+        json.loads(line)["started"]
+        for job in jobs
+        for line in (tmp_path / "sweep" / job.folder_name / "attempts.jsonl").read_text().splitlines()
+    )
+    assert max(chunk.stat().st_mtime for chunk in chunks) <= started  # no job labeled a chunk again
+    assert shared_labelings([tiny_job("maze2d-umaze", 0)]) == []  # only HI jobs that name their teacher

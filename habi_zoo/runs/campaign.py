@@ -13,8 +13,8 @@ at any time:
 - every ``eval_every`` steps it evaluates the checkpoint on ``eval_episodes`` fixed-seed episodes
   under each of the run's decision rules and appends the points to its curve,
   ``zoo/curves/<algo>-<task>.csv`` (the ``zoo/`` beside the registry);
-- it stops at the first of: the target score, the step cap, or a plateau (no gain over
-  ``plateau_evals`` evaluations once ``min_steps`` are done);
+- it stops at the first of: the target score, the step cap, or a plateau (once ``min_steps`` are
+  done, none of the last ``plateau_evals`` evaluations beats the best point before them);
 - then it evaluates the last checkpoint on ``final_episodes`` episodes with its best rule and
   bundles it only if it beats the bundled checkpoint by :data:`BUNDLE_MARGIN_SE` standard errors;
   a new teacher's habit is trained, evaluated and bundled beside it.
@@ -212,10 +212,11 @@ def stop_reason(run: CampaignRun, points: Sequence[dict[str, Any]], step: int) -
         return f"target {run.target:g} reached ({curve[-1][1]:.1f} at step {curve[-1][0]})"
     if step >= run.step_cap:
         return f"step cap {run.step_cap} reached"
-    after_min = [score for s, score, _ in curve if s >= run.min_steps]
-    if len(after_min) > run.plateau_evals:
-        earlier, recent = max(after_min[: -run.plateau_evals]), after_min[-run.plateau_evals :]
-        if max(recent) <= earlier:
+    if step >= run.min_steps and len(curve) > run.plateau_evals:
+        # against the best point before the window, wherever it lies: a curve that peaked before
+        # min_steps and has stayed below that peak since has plateaued too
+        earlier = max(score for _, score, _ in curve[: -run.plateau_evals])
+        if max(score for _, score, _ in curve[-run.plateau_evals :]) <= earlier:
             return f"plateau: no gain over the last {run.plateau_evals} evaluations (best {earlier:.1f})"
     return None
 

@@ -234,6 +234,11 @@ def test_stop_rules_and_the_bundle_margin() -> None:
     # no gain over 3 evaluations once 30 steps are done: 50 at step 30, then 49, 50, 48
     assert "plateau" in str(stop_reason(run, curve(10, 20, 50, 49, 50, 48), 60))
     assert stop_reason(run, curve(10, 20, 50, 49, 50, 51), 60) is None
+    # a peak before min_steps counts: 60 at step 20, then three evaluations below it
+    assert "best 60.0" in str(stop_reason(run, curve(10, 60, 50, 55, 58), 50))
+    assert stop_reason(run, curve(10, 60, 50, 55), 40) is None  # not three evaluations since the peak
+    later = CampaignRun("dql", "hopper-medium", step_cap=100, target=80.0, eval_every=10, min_steps=50)
+    assert stop_reason(later, curve(60, 10, 20, 30), 40) is None  # min_steps not done yet
     assert run.milestones(0) == list(range(10, 101, 10)) and run.milestones(95) == [100]
     # 2 standard errors of the difference: 55 +- 2 against 50 +- 1 is 5 > 2 * 2.24
     assert beats({"normalized_score": 55, "normalized_score_se": 2}, {"normalized_score": 50, "normalized_score_se": 1})

@@ -291,7 +291,8 @@ def run_sweep(
 
 
 def aggregate(results: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
-    """Per (algo, task): mean +- SE over the seeds' mean scores, and over all episodes pooled."""
+    """Per (algo, task): mean +- SE over the seeds' mean scores (sample standard deviation), and over
+    all episodes pooled."""
     groups: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for r in results:
         groups.setdefault((r["job"]["algo"], r["job"]["task"]), []).append(r)
@@ -316,7 +317,10 @@ def aggregate(results: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
                 row |= {
                     f"{prefix}seed_scores": per_seed.tolist(),
                     f"{prefix}score_mean": float(per_seed.mean()),
-                    f"{prefix}score_se_seeds": float(per_seed.std() / np.sqrt(per_seed.size)),
+                    # a handful of seeds: the sample standard deviation, or the SE comes out too small
+                    f"{prefix}score_se_seeds": float(
+                        per_seed.std(ddof=min(1, per_seed.size - 1)) / np.sqrt(per_seed.size)
+                    ),
                     f"{prefix}score_se_episodes": float(pooled.std() / np.sqrt(pooled.size)),
                 }
         rows.append(row)

@@ -40,7 +40,7 @@ def test_sweep_of_two_tasks_and_two_seeds_matches_its_runs(local_ray: Any, tmp_p
         per_run = [json.loads((tmp_path / f"dql-{row['task']}-seed{s}" / "result.json").read_text()) for s in (0, 1)]
         seed_means = [np.mean(normalized_score(row["task"], r["returns"])) for r in per_run]
         assert row["score_mean"] == pytest.approx(np.mean(seed_means))
-        assert row["score_se_seeds"] == pytest.approx(np.std(seed_means) / np.sqrt(2))
+        assert row["score_se_seeds"] == pytest.approx(np.std(seed_means, ddof=1) / np.sqrt(2))
         assert row["episodes"] == 4 and row["mean_return"] == pytest.approx(np.mean([r["returns"] for r in per_run]))
         paper_means = [np.mean(r["paper_scores"]) for r in per_run]  # maze2d: the paper's metric beside ours
         assert row["paper_score_mean"] == pytest.approx(np.mean(paper_means)) and len(row["paper_seed_scores"]) == 2

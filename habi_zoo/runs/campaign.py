@@ -511,8 +511,11 @@ def run_status(campaign: Campaign, run: CampaignRun) -> dict[str, Any]:
     curve = best_by_step(points)
     steps = _current_step(campaign, run)
     train_seconds = sum(float(p.get("train_seconds") or 0.0) for p in points)
+    reason = stop_reason(run, [p for p in points if p["step"] <= steps], steps) if curve else None
     if outcome is not None:
         state = f"done: {outcome['reason']}" + (" (bundled)" if outcome.get("bundled") else "")
+    elif reason is not None:  # e.g. a curve committed from another machine: the next run only finishes it
+        state = f"to finish (its final evaluation): {reason}"
     else:
         state = "running" if runs else "not started"
     return {

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 import shutil
@@ -293,6 +294,10 @@ def test_plot_draws_one_curve_per_run_with_points(tmp_path: Path) -> None:
     assert (status["last_score"], status["best_score"], status["train_hours"]) == (11.0, 12.5, 2.0)
     table = format_status([status, run_status(campaign, campaign.runs[1])])
     assert "| 11.0 (default) | 12.5 |" in table and "| 2.0 |" in table
+    assert status["state"] == "not started"
+    # the curve (committed from another machine) says the run is done: its next run only finishes it
+    met = run_status(campaign, dataclasses.replace(with_points, target=10.0))
+    assert met["state"] == "to finish (its final evaluation): target 10 reached (10.0 at step 20000)"
 
 
 def test_a_failing_run_is_reported_and_the_others_go_on(empty_root: Path, tmp_path: Path) -> None:

@@ -197,6 +197,7 @@ def _untrained(
     hyperparameters: dict[str, Any],
     teacher: str | None,
 ) -> OfflineAlgorithm:
+    """A fresh model of ``cls`` with these hyperparameters (and, for HI, this teacher)."""
     extra: dict[str, Any] = {}
     if cls.learns_from_teacher and teacher:
         extra = {"teacher": teacher, "teacher_name": Path(teacher).stem}

@@ -1250,32 +1250,26 @@ checkpoints:
     dataset_id: habi-zoo/hopper/medium-v0
     teacher: dql-hopper-medium
     file: hi-hopper-medium.zip
-    sha256: 70035d8d03c095ad4030ec2151526fcca708a2b0607c3aaf582088b5f362b199
+    sha256: 82a41738871cb45d3b87b0e75a490d6fcab89cdb42472cf6f59d1ab389ba50f3
     bundled_path: zoo/hi-hopper-medium.zip
     budget:
       gradient_steps: 20000
       paper_gradient_steps: 1000000
       profile: cpu
-      labeled_states: 100000
-      teacher_candidates: 50
-      stored_candidates: 10
-      latent_dim: 256
-      hidden_size: 256
-      seed: 0
-      train_wall_time_s: 578
-      labeling_wall_time_s: 218
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      teacher: dql-hopper-medium
+      train_wall_time_s: 1022.6
     results:
-      normalized_score: 19.297
-      normalized_score_se: 0.082
-      paper_score: 19.297
-      paper_score_se: 0.082
+      normalized_score: 23.08
+      normalized_score_se: 0.076
+      paper_score: 23.08
+      paper_score_se: 0.076
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 607.759
-      return_se: 2.658
+      mean_return: 730.881
+      return_se: 2.468
       success_rate: null
       episodes: 100
-      decisions_per_second: 8914.7
+      decisions_per_second: 5445.0
       seed: 0
       n_envs: 10
       deterministic: true
@@ -1284,8 +1278,6 @@ checkpoints:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/hopper/medium-v0
-      note: habitized from dql-hopper-medium; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes
-        100 --n-envs 10 on habi-zoo's regenerated hopper-medium data
   hi-hopper-medium-replay:
     algo: hi
     task: hopper-medium-replay

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import tempfile
 from pathlib import Path
@@ -98,8 +99,9 @@ def upload(
     )
     # Another file than the registered one: its bundled copy, budget and results describe the old file.
     same_file = entry.sha256 == digest
-    kept = {} if same_file else {"bundled_path": None, "budget": None, "results": None}
-    provisional = Entry(**{**entry.__dict__, **kept, "file": filename, "sha256": digest})
+    provisional = dataclasses.replace(entry, file=filename, sha256=digest)
+    if not same_file:
+        provisional.bundled_path, provisional.budget, provisional.results = None, None, None
     with tempfile.TemporaryDirectory() as tmp:
         card = Path(tmp) / "README.md"
         card.write_text(model_card(name, provisional))
@@ -111,8 +113,7 @@ def upload(
         )
     revision = commit.oid
     status = "bundled" if entry.status == "bundled" and same_file else "hub"
-    fields = {"repo_id": repo_id, "revision": revision, "status": status, "reason": None}
-    updated = Entry(**{**provisional.__dict__, **fields})
+    updated = dataclasses.replace(provisional, repo_id=repo_id, revision=revision, status=status, reason=None)
     entries[name] = updated
     save_registry(entries)
     return updated

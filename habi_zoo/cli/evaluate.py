@@ -74,7 +74,7 @@ def evaluate_models(
 
     rows = []
     for name in names:
-        overrides = ({"n_candidates": n_candidates} if n_candidates else {}) | (sampler or {})
+        overrides: dict[str, Any] = ({"n_candidates": n_candidates} if n_candidates else {}) | (sampler or {})
         model = load_model(name, **overrides)
         task = model.task_name
         if task is None:

@@ -16,6 +16,19 @@ SMALL_STEPS = 20_000  # the issue's cap for test datasets
 SMALL_REF_EPISODES = 20
 
 
+@pytest.fixture(scope="session", autouse=True)
+def cache_root(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
+    """A fresh HABI_ZOO_CACHE (labels, flat datasets) for the whole test session, not the user's."""
+    root = tmp_path_factory.mktemp("habi-zoo-cache")
+    previous = os.environ.get("HABI_ZOO_CACHE")
+    os.environ["HABI_ZOO_CACHE"] = str(root)
+    yield root
+    if previous is None:
+        os.environ.pop("HABI_ZOO_CACHE", None)
+    else:
+        os.environ["HABI_ZOO_CACHE"] = previous
+
+
 @pytest.fixture(scope="session")
 def datasets_root(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
     """A fresh MINARI_DATASETS_PATH for the whole test session."""

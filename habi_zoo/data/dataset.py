@@ -3,15 +3,20 @@
 from __future__ import annotations
 
 import hashlib
+import io
+import json
+import zipfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 from gymnasium import spaces
 from tqdm.auto import tqdm
 
+from habi_zoo.common.files import atomic_write_bytes, cache_root
 from habi_zoo.common.normalization import GaussianNormalizer
 from habi_zoo.common.preprocessing import flatten_dict_batch, leaf_paths
 from habi_zoo.data.batches import TrajectoryWindows, TransitionBatch, make_windows
@@ -48,40 +53,39 @@ class OfflineDataset:
 
     @classmethod
     def from_minari(
-        cls, minari_dataset: Any, obs_keys: Sequence[str] | None = None, progress: bool = False
+        cls,
+        minari_dataset: Any,
+        obs_keys: Sequence[str] | None = None,
+        progress: bool = False,
+        cache_dir: Path | None = None,
     ) -> OfflineDataset:
-        """Flatten a loaded ``minari.MinariDataset``; ``obs_keys`` defaults to the task's keys."""
+        """Flatten a loaded ``minari.MinariDataset``; ``obs_keys`` defaults to the task's keys.
+
+        With ``cache_dir``, the flat arrays are kept there under the data files' checksum and the
+        observation keys, so a later load of the same files reads one ``.npz`` instead of every
+        episode.
+        """
         dataset_id = minari_dataset.spec.dataset_id
         metadata = dict(minari_dataset.storage.metadata)
         task = task_for_dataset_id(dataset_id) or TASKS.get(metadata.get(TASK_METADATA_KEY, ""))
         obs_space = minari_dataset.observation_space
         keys = _choose_keys(obs_space, obs_keys if obs_keys is not None else (task.obs_keys if task else None))
-        episodes = minari_dataset.iterate_episodes()
-        if progress:
-            episodes = tqdm(episodes, total=minari_dataset.total_episodes, desc=f"loading {dataset_id}")
-        obs_parts, act_parts, rew_parts, term_parts, trunc_parts, lengths = [], [], [], [], [], []
-        for ep in episodes:
-            obs = ep.observations
-            flat = flatten_dict_batch(obs, keys, leading=1) if keys else np.asarray(obs, np.float32)
-            obs_parts.append(flat.reshape(flat.shape[0], -1))
-            act_parts.append(np.asarray(ep.actions, np.float32).reshape(len(ep.actions), -1))
-            rew_parts.append(np.asarray(ep.rewards, np.float32))
-            term_parts.append(np.asarray(ep.terminations, bool))
-            trunc_parts.append(np.asarray(ep.truncations, bool))
-            lengths.append(len(ep.actions))
-        if not lengths:
-            raise ValueError(f"dataset {dataset_id!r} has no episodes")
-        return cls.from_episode_arrays(
-            obs_parts,
-            act_parts,
-            rew_parts,
-            term_parts,
-            trunc_parts,
+        checksum = dataset_checksum(dataset_id)
+        cache_file = cache_dir / _cache_name(checksum, keys) if cache_dir is not None else None
+        flat = _read_flat(cache_file) if cache_file is not None else None
+        if flat is None:
+            flat = _flatten_episodes(minari_dataset, keys, progress)
+            if cache_file is not None:
+                _write_flat(cache_file, flat)
+        lengths = flat.pop("episode_lengths")
+        return cls._from_flat(
+            flat,
+            lengths,
             observation_space=obs_space,
             action_space=minari_dataset.action_space,
             obs_keys=keys,
             dataset_id=dataset_id,
-            checksum=dataset_checksum(dataset_id),
+            checksum=checksum,
             task=task,
             metadata=metadata,
         )
@@ -104,24 +108,41 @@ class OfflineDataset:
         metadata: dict[str, Any] | None = None,
     ) -> OfflineDataset:
         """Build from per-episode arrays: observations (T+1, d), the rest with T rows each."""
-        lengths = np.asarray([len(a) for a in actions], dtype=np.int64)
-        for i, (obs, n) in enumerate(zip(observations, lengths, strict=True)):
-            if len(obs) != n + 1:
-                raise ValueError(f"episode {i}: expected {n + 1} observations for {n} actions, got {len(obs)}")
-        state_starts = np.concatenate([[0], np.cumsum(lengths + 1)[:-1]]).astype(np.int64)
-        obs_index = np.concatenate([s + np.arange(n) for s, n in zip(state_starts, lengths, strict=True)])
-        arrays = dict(
-            observations=np.concatenate(observations).astype(np.float32),
-            actions=np.concatenate(actions).astype(np.float32),
-            rewards=np.concatenate(rewards).astype(np.float32),
-            terminals=np.concatenate(terminals).astype(bool),
-            timeouts=np.concatenate(timeouts).astype(bool),
+        lengths = _episode_lengths(observations, actions)
+        arrays = _concatenate(observations, actions, rewards, terminals, timeouts)
+        return cls._from_flat(
+            arrays,
+            lengths,
+            observation_space=observation_space,
+            action_space=action_space,
+            obs_keys=obs_keys,
+            dataset_id=dataset_id,
+            checksum=_array_checksum(arrays) if checksum is None else checksum,
+            task=task,
+            metadata=metadata,
         )
-        if checksum is None:
-            checksum = _array_checksum(arrays)
+
+    @classmethod
+    def _from_flat(
+        cls,
+        arrays: dict[str, np.ndarray],
+        lengths: np.ndarray,
+        *,
+        observation_space: spaces.Space[Any],
+        action_space: spaces.Box,
+        obs_keys: tuple[str, ...] | None,
+        dataset_id: str,
+        checksum: str,
+        task: Task | None,
+        metadata: dict[str, Any] | None,
+    ) -> OfflineDataset:
+        """From the concatenated arrays of :func:`_concatenate` and the (E,) episode lengths."""
+        state_starts = np.concatenate([[0], np.cumsum(lengths + 1)[:-1]]).astype(np.int64)
+        transition_starts = np.cumsum(lengths) - lengths
+        obs_index = np.arange(int(lengths.sum()), dtype=np.int64) + np.repeat(state_starts - transition_starts, lengths)
         return cls(
             **arrays,
-            obs_index=obs_index.astype(np.int64),
+            obs_index=obs_index,
             episode_state_starts=state_starts,
             episode_lengths=lengths,
             observation_space=observation_space,
@@ -220,6 +241,94 @@ def _choose_keys(space: spaces.Space[Any], keys: Sequence[str] | None) -> tuple[
     return chosen
 
 
+def _episode_lengths(observations: Sequence[np.ndarray], actions: Sequence[np.ndarray]) -> np.ndarray:
+    """(E,) transitions per episode; each episode has one observation more than actions."""
+    lengths = np.asarray([len(a) for a in actions], dtype=np.int64)
+    for i, (obs, n) in enumerate(zip(observations, lengths, strict=True)):
+        if len(obs) != n + 1:
+            raise ValueError(f"episode {i}: expected {n + 1} observations for {n} actions, got {len(obs)}")
+    return lengths
+
+
+def _concatenate(
+    observations: Sequence[np.ndarray],
+    actions: Sequence[np.ndarray],
+    rewards: Sequence[np.ndarray],
+    terminals: Sequence[np.ndarray],
+    timeouts: Sequence[np.ndarray],
+) -> dict[str, np.ndarray]:
+    """The episodes' arrays end to end: observations (S, d) float32, actions (N, a), rewards,
+    terminals and timeouts (N,)."""
+    return dict(
+        observations=np.concatenate(observations).astype(np.float32),
+        actions=np.concatenate(actions).astype(np.float32),
+        rewards=np.concatenate(rewards).astype(np.float32),
+        terminals=np.concatenate(terminals).astype(bool),
+        timeouts=np.concatenate(timeouts).astype(bool),
+    )
+
+
+def _flatten_episodes(minari_dataset: Any, keys: tuple[str, ...] | None, progress: bool) -> dict[str, np.ndarray]:
+    """Every episode of ``minari_dataset`` read and concatenated, with its (E,) ``episode_lengths``."""
+    episodes = minari_dataset.iterate_episodes()
+    if progress:
+        episodes = tqdm(episodes, total=minari_dataset.total_episodes, desc=f"loading {minari_dataset.spec.dataset_id}")
+    obs_parts, act_parts, rew_parts, term_parts, trunc_parts = [], [], [], [], []
+    for ep in episodes:
+        obs = ep.observations
+        flat = flatten_dict_batch(obs, keys, leading=1) if keys else np.asarray(obs, np.float32)
+        obs_parts.append(flat.reshape(flat.shape[0], -1))
+        act_parts.append(np.asarray(ep.actions, np.float32).reshape(len(ep.actions), -1))
+        rew_parts.append(np.asarray(ep.rewards, np.float32))
+        term_parts.append(np.asarray(ep.terminations, bool))
+        trunc_parts.append(np.asarray(ep.truncations, bool))
+    if not act_parts:
+        raise ValueError(f"dataset {minari_dataset.spec.dataset_id!r} has no episodes")
+    lengths = _episode_lengths(obs_parts, act_parts)
+    return _concatenate(obs_parts, act_parts, rew_parts, term_parts, trunc_parts) | {"episode_lengths": lengths}
+
+
+_FLAT_ARRAYS = ("observations", "actions", "rewards", "terminals", "timeouts", "episode_lengths")
+_CACHE_FORMAT = 1
+
+
+def _cache_name(checksum: str, keys: tuple[str, ...] | None) -> str:
+    tag = hashlib.sha256(json.dumps([_CACHE_FORMAT, list(keys) if keys else None]).encode()).hexdigest()[:12]
+    return f"{checksum[:32]}-{tag}.npz"
+
+
+def _read_flat(path: Path) -> dict[str, np.ndarray] | None:
+    """The cached flat arrays, or None when the file is absent, unreadable or inconsistent."""
+    if not path.is_file():
+        return None
+    try:
+        with np.load(path, allow_pickle=False) as npz:
+            flat = {name: npz[name] for name in _FLAT_ARRAYS}
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile):
+        return None
+    lengths = flat["episode_lengths"]
+    n = int(lengths.sum())
+    consistent = (
+        lengths.ndim == 1
+        and len(lengths) > 0
+        and len(flat["actions"]) == len(flat["rewards"]) == len(flat["terminals"]) == len(flat["timeouts"]) == n
+        and len(flat["observations"]) == n + len(lengths)
+    )
+    return flat if consistent else None
+
+
+def _write_flat(path: Path, flat: dict[str, np.ndarray]) -> None:
+    """Write the cache file whole or not at all; a cache that cannot be written is skipped."""
+    buffer = io.BytesIO()
+    members: dict[str, Any] = flat  # Any: mypy checks the ** of a dict against savez's allow_pickle: bool
+    np.savez(buffer, **members)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        atomic_write_bytes(path, buffer.getvalue())
+    except OSError:
+        return
+
+
 def _array_checksum(arrays: dict[str, np.ndarray]) -> str:
     digest = hashlib.sha256()
     for name in sorted(arrays):
@@ -229,7 +338,25 @@ def _array_checksum(arrays: dict[str, np.ndarray]) -> str:
 
 
 def load_dataset(
-    task_or_id: str, download: bool = False, obs_keys: Sequence[str] | None = None, progress: bool = False
+    task_or_id: str,
+    download: bool = False,
+    obs_keys: Sequence[str] | None = None,
+    progress: bool = False,
+    cache: bool = True,
 ) -> OfflineDataset:
-    """Load a task's dataset (official -> regenerated -> error) or a Minari id as an OfflineDataset."""
-    return OfflineDataset.from_minari(open_minari(task_or_id, download=download), obs_keys=obs_keys, progress=progress)
+    """Load a task's dataset (official -> regenerated -> error) or a Minari id as an OfflineDataset.
+
+    ``cache``: keep and reuse its flat arrays under ``$HABI_ZOO_CACHE/datasets`` (see
+    :meth:`OfflineDataset.from_minari`).
+    """
+    return OfflineDataset.from_minari(
+        open_minari(task_or_id, download=download),
+        obs_keys=obs_keys,
+        progress=progress,
+        cache_dir=dataset_cache_dir() if cache else None,
+    )
+
+
+def dataset_cache_dir() -> Path:
+    """``$HABI_ZOO_CACHE/datasets`` or ``~/.cache/habi-zoo/datasets``."""
+    return cache_root() / "datasets"

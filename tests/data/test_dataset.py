@@ -1,11 +1,12 @@
 import shutil
 from pathlib import Path
 
+import h5py
 import minari
 import numpy as np
 import pytest
 
-from habi_zoo.data.dataset import load_dataset
+from habi_zoo.data.dataset import OfflineDataset, dataset_cache_dir, load_dataset
 from habi_zoo.data.minari_io import (
     DatasetCorruptError,
     DatasetNotFoundError,
@@ -113,3 +114,56 @@ def test_corrupt_dataset_file_is_a_clear_error(umaze_small: str, datasets_root: 
     data_file.write_bytes(data_file.read_bytes()[:4096])  # a truncated download or disk error
     with pytest.raises(DatasetCorruptError, match=r"cannot be read.*minari delete"):
         load_dataset("maze2d-umaze")
+
+
+def _assert_same_arrays(a: OfflineDataset, b: OfflineDataset) -> None:
+    for name in ("observations", "actions", "rewards", "terminals", "timeouts", "obs_index", "episode_state_starts"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)
+    assert a.checksum == b.checksum and a.obs_keys == b.obs_keys
+
+
+def test_a_second_load_reads_the_cached_arrays_not_the_episodes(
+    umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("HABI_ZOO_CACHE", str(tmp_path))
+    first = load_dataset("maze2d-umaze")
+    assert len(list(dataset_cache_dir().glob("*.npz"))) == 1
+
+    def unread(self: object, *args: object, **kwargs: object) -> None:
+        raise AssertionError("the episodes were read again")
+
+    monkeypatch.setattr(minari.MinariDataset, "iterate_episodes", unread)
+    _assert_same_arrays(load_dataset("maze2d-umaze"), first)
+    with pytest.raises(AssertionError, match="read again"):
+        load_dataset("maze2d-umaze", cache=False)
+    # other observation keys are another entry, read from the episodes
+    with pytest.raises(AssertionError, match="read again"):
+        load_dataset("maze2d-umaze", obs_keys=["observation"])
+
+
+def test_a_damaged_cache_file_is_rebuilt_from_the_episodes(
+    umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("HABI_ZOO_CACHE", str(tmp_path))
+    fresh = load_dataset("maze2d-umaze")
+    (cached,) = dataset_cache_dir().glob("*.npz")
+    cached.write_bytes(cached.read_bytes()[: cached.stat().st_size // 2])  # a kill or a full disk mid-write
+    _assert_same_arrays(load_dataset("maze2d-umaze"), fresh)
+    with np.load(cached, allow_pickle=False) as npz:
+        assert len(npz["actions"]) == fresh.n_transitions
+
+
+def test_cache_entries_follow_the_data_files_not_the_dataset_name(
+    umaze_small: str, datasets_root: Path, empty_root: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("HABI_ZOO_CACHE", str(tmp_path / "cache"))
+    target = empty_root / umaze_small
+    shutil.copytree(datasets_root / umaze_small, target)
+    before = load_dataset("maze2d-umaze")
+    data_file = target / "data" / "main_data.hdf5"
+    with h5py.File(data_file, "r+") as f:  # the dataset regenerated: same id, other rewards
+        f["episode_0/rewards"][0] += 1.0
+    after = load_dataset("maze2d-umaze")
+    assert after.checksum != before.checksum
+    assert after.rewards[0] == before.rewards[0] + 1.0
+    assert len(list(dataset_cache_dir().glob("*.npz"))) == 2

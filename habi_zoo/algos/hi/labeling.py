@@ -20,6 +20,8 @@ import torch
 from safetensors.numpy import load_file, save_file
 from tqdm.auto import tqdm
 
+from habi_zoo.common.files import cache_root
+
 
 @runtime_checkable
 class Teacher(Protocol):
@@ -63,8 +65,7 @@ class LabelingJob:
 
 def default_cache_dir() -> Path:
     """``$HABI_ZOO_CACHE/labels`` or ``~/.cache/habi-zoo/labels``."""
-    root = os.environ.get("HABI_ZOO_CACHE")
-    return (Path(root) if root else Path.home() / ".cache" / "habi-zoo") / "labels"
+    return cache_root() / "labels"
 
 
 def teacher_fingerprint(teacher: Any) -> str | None:

@@ -1,4 +1,4 @@
-"""Shared fixtures: a private Minari datasets folder and small datasets made during the run."""
+"""Shared fixtures: private Minari datasets and habi-zoo cache folders, and small datasets made during the run."""
 
 from __future__ import annotations
 
@@ -16,30 +16,27 @@ SMALL_STEPS = 20_000  # the issue's cap for test datasets
 SMALL_REF_EPISODES = 20
 
 
+def _session_folder(variable: str, root: Path) -> Iterator[Path]:
+    """Point the environment variable at ``root`` for the test session, then restore it."""
+    previous = os.environ.get(variable)
+    os.environ[variable] = str(root)
+    yield root
+    if previous is None:
+        os.environ.pop(variable, None)
+    else:
+        os.environ[variable] = previous
+
+
 @pytest.fixture(scope="session", autouse=True)
 def cache_root(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
     """A fresh HABI_ZOO_CACHE (labels, flat datasets) for the whole test session, not the user's."""
-    root = tmp_path_factory.mktemp("habi-zoo-cache")
-    previous = os.environ.get("HABI_ZOO_CACHE")
-    os.environ["HABI_ZOO_CACHE"] = str(root)
-    yield root
-    if previous is None:
-        os.environ.pop("HABI_ZOO_CACHE", None)
-    else:
-        os.environ["HABI_ZOO_CACHE"] = previous
+    yield from _session_folder("HABI_ZOO_CACHE", tmp_path_factory.mktemp("habi-zoo-cache"))
 
 
 @pytest.fixture(scope="session")
 def datasets_root(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
     """A fresh MINARI_DATASETS_PATH for the whole test session."""
-    root = tmp_path_factory.mktemp("minari-datasets")
-    previous = os.environ.get("MINARI_DATASETS_PATH")
-    os.environ["MINARI_DATASETS_PATH"] = str(root)
-    yield root
-    if previous is None:
-        os.environ.pop("MINARI_DATASETS_PATH", None)
-    else:
-        os.environ["MINARI_DATASETS_PATH"] = previous
+    yield from _session_folder("MINARI_DATASETS_PATH", tmp_path_factory.mktemp("minari-datasets"))
 
 
 @pytest.fixture(scope="session")

@@ -3,9 +3,6 @@
 from __future__ import annotations
 
 import hashlib
-import io
-import json
-import zipfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -16,10 +13,10 @@ import numpy as np
 from gymnasium import spaces
 from tqdm.auto import tqdm
 
-from habi_zoo.common.files import atomic_write_bytes, cache_root
 from habi_zoo.common.normalization import GaussianNormalizer
 from habi_zoo.common.preprocessing import flatten_dict_batch, leaf_paths
 from habi_zoo.data.batches import TrajectoryWindows, TransitionBatch, make_windows
+from habi_zoo.data.flat_cache import cache_name, dataset_cache_dir, read_flat, write_flat
 from habi_zoo.data.minari_io import dataset_checksum, open_minari
 from habi_zoo.data.tasks import TASK_METADATA_KEY, TASKS, Task, task_for_dataset_id
 
@@ -71,12 +68,12 @@ class OfflineDataset:
         obs_space = minari_dataset.observation_space
         keys = _choose_keys(obs_space, obs_keys if obs_keys is not None else (task.obs_keys if task else None))
         checksum = dataset_checksum(dataset_id)
-        cache_file = cache_dir / _cache_name(checksum, keys) if cache_dir is not None else None
-        flat = _read_flat(cache_file) if cache_file is not None else None
+        cache_file = cache_dir / cache_name(checksum, keys) if cache_dir is not None else None
+        flat = read_flat(cache_file) if cache_file is not None else None
         if flat is None:
             flat = _flatten_episodes(minari_dataset, keys, progress)
             if cache_file is not None:
-                _write_flat(cache_file, flat)
+                write_flat(cache_file, flat)
         lengths = flat.pop("episode_lengths")
         return cls._from_flat(
             flat,
@@ -288,47 +285,6 @@ def _flatten_episodes(minari_dataset: Any, keys: tuple[str, ...] | None, progres
     return _concatenate(obs_parts, act_parts, rew_parts, term_parts, trunc_parts) | {"episode_lengths": lengths}
 
 
-_FLAT_ARRAYS = ("observations", "actions", "rewards", "terminals", "timeouts", "episode_lengths")
-_CACHE_FORMAT = 1
-
-
-def _cache_name(checksum: str, keys: tuple[str, ...] | None) -> str:
-    tag = hashlib.sha256(json.dumps([_CACHE_FORMAT, list(keys) if keys else None]).encode()).hexdigest()[:12]
-    return f"{checksum[:32]}-{tag}.npz"
-
-
-def _read_flat(path: Path) -> dict[str, np.ndarray] | None:
-    """The cached flat arrays, or None when the file is absent, unreadable or inconsistent."""
-    if not path.is_file():
-        return None
-    try:
-        with np.load(path, allow_pickle=False) as npz:
-            flat = {name: npz[name] for name in _FLAT_ARRAYS}
-    except (OSError, ValueError, KeyError, zipfile.BadZipFile):
-        return None
-    lengths = flat["episode_lengths"]
-    n = int(lengths.sum())
-    consistent = (
-        lengths.ndim == 1
-        and len(lengths) > 0
-        and len(flat["actions"]) == len(flat["rewards"]) == len(flat["terminals"]) == len(flat["timeouts"]) == n
-        and len(flat["observations"]) == n + len(lengths)
-    )
-    return flat if consistent else None
-
-
-def _write_flat(path: Path, flat: dict[str, np.ndarray]) -> None:
-    """Write the cache file whole or not at all; a cache that cannot be written is skipped."""
-    buffer = io.BytesIO()
-    members: dict[str, Any] = flat  # Any: mypy checks the ** of a dict against savez's allow_pickle: bool
-    np.savez(buffer, **members)
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        atomic_write_bytes(path, buffer.getvalue())
-    except OSError:
-        return
-
-
 def _array_checksum(arrays: dict[str, np.ndarray]) -> str:
     digest = hashlib.sha256()
     for name in sorted(arrays):
@@ -355,8 +311,3 @@ def load_dataset(
         progress=progress,
         cache_dir=dataset_cache_dir() if cache else None,
     )
-
-
-def dataset_cache_dir() -> Path:
-    """``$HABI_ZOO_CACHE/datasets`` or ``~/.cache/habi-zoo/datasets``."""
-    return cache_root() / "datasets"

@@ -6,7 +6,8 @@ import minari
 import numpy as np
 import pytest
 
-from habi_zoo.data.dataset import OfflineDataset, dataset_cache_dir, load_dataset
+from habi_zoo.data.dataset import OfflineDataset, load_dataset
+from habi_zoo.data.flat_cache import dataset_cache_dir
 from habi_zoo.data.minari_io import (
     DatasetCorruptError,
     DatasetNotFoundError,

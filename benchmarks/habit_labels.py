@@ -21,17 +21,8 @@ from pathlib import Path
 import numpy as np
 
 from habi_zoo.algos import load_model
-from habi_zoo.analysis import goal_reach_rate, label_disagreement, nearest_states
+from habi_zoo.analysis import best_candidates, goal_reach_rate, label_disagreement, nearest_states
 from habi_zoo.data.dataset import load_dataset
-
-
-def best_labels(teacher: object, states: np.ndarray, n: int, batch: int = 64) -> np.ndarray:
-    """The teacher's best candidate (S, act_dim) among ``n`` for each state (S, obs_dim)."""
-    out = []
-    for start in range(0, len(states), batch):
-        actions, values = teacher.propose(states[start : start + batch], n)  # type: ignore[attr-defined]
-        out.append(actions[np.arange(len(actions)), values.argmax(axis=1)])
-    return np.concatenate(out)
 
 
 def main() -> None:
@@ -63,7 +54,7 @@ def main() -> None:
     print("|---|---|---|---|---|")
     for n in args.plans:
         teacher.set_random_seed(args.seed)
-        labels = best_labels(teacher, states[rows], n)
+        labels = best_candidates(teacher, states[rows], n)
         within, between = label_disagreement(labels, inverse.reshape(groups.shape), rng)
         reach = None
         if hasattr(teacher, "best_plans") and "desired_goal" in goal_keys:

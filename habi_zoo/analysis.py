@@ -3,14 +3,19 @@
 Used by the notebooks (the Habi paper's Figure 5): for a state, many teacher candidates against
 many habit prior samples, their energy distance, and a baseline of the dataset's actions taken
 in the nearest dataset states. Also what makes a teacher's labels hard to habitize: how often its
-chosen plans reach the goal, and how much the labels of neighbouring states disagree.
+chosen plans reach the goal, how much the labels of neighbouring states disagree, and how far a
+habit's decisions lie from its teacher's on the states each of them visits.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import Any
+
 import numpy as np
 
 from habi_zoo.data.dataset import OfflineDataset
+from habi_zoo.envs.make_env import make_env
 
 
 def energy_distance(x: np.ndarray, y: np.ndarray) -> float:
@@ -86,3 +91,50 @@ def goal_reach_rate(plans: np.ndarray, goals: np.ndarray, xy: slice, radius: flo
     of their goal (B, 2)."""
     distances = np.linalg.norm(np.asarray(plans)[:, :, xy] - np.asarray(goals)[:, None, :], axis=-1)
     return float((distances.min(axis=1) <= radius).mean())
+
+
+def best_candidates(model: Any, states: np.ndarray, n: int, batch: int = 64) -> np.ndarray:
+    """Each state's best of ``n`` candidates (S, act_dim), in action units, for flat states (S, obs_dim):
+    a teacher's ``propose`` ranked by its values (what HI's labeling keeps), or a habit's
+    ``sample_actions`` ranked by its latent critic (what its ``predict`` keeps)."""
+    sample = model.propose if hasattr(model, "propose") else model.sample_actions
+    out = []
+    for start in range(0, len(states), batch):
+        actions, values = sample(states[start : start + batch], n)
+        out.append(actions[np.arange(len(actions)), values.argmax(axis=1)])
+    return np.concatenate(out)
+
+
+@dataclass
+class RolloutGap:
+    """One episode of an actor, and at every step how far another model's decision lay from the
+    actor's, against the actor's own second decision (fresh noise): the floor of the gap."""
+
+    episode_return: float
+    to_other: np.ndarray
+    """(T,) L2 distance, in action units, between the actor's action and the other model's."""
+    to_itself: np.ndarray
+    """(T,) the same between the actor's action and a second draw of the actor."""
+
+
+def rollout_gaps(actor: Any, other: Any, task: str, episodes: int, seed: int = 0) -> list[RolloutGap]:
+    """Play ``episodes`` episodes of ``actor.predict`` (episode i reset with ``seed + i``, the
+    models' generators seeded once with ``seed``) and ask ``other`` for its decision at each state."""
+    env = make_env(task)
+    for model in (actor, other):
+        model.set_random_seed(seed)
+    gaps = []
+    for episode in range(episodes):
+        obs, _ = env.reset(seed=seed + episode)
+        total, to_other, to_itself = 0.0, [], []
+        done = False
+        while not done:
+            action = actor.predict(obs, deterministic=False)[0]
+            to_itself.append(np.linalg.norm(action - actor.predict(obs, deterministic=False)[0]))
+            to_other.append(np.linalg.norm(action - other.predict(obs, deterministic=False)[0]))
+            obs, reward, terminated, truncated, _ = env.step(action)
+            total += float(reward)
+            done = terminated or truncated
+        gaps.append(RolloutGap(total, np.asarray(to_other), np.asarray(to_itself)))
+    env.close()
+    return gaps

@@ -1,15 +1,20 @@
 import numpy as np
 import pytest
 
+from habi_zoo import DQL, HI
 from habi_zoo.analysis import (
+    best_candidates,
     energy_distance,
     goal_reach_rate,
     label_disagreement,
     nearest_dataset_actions,
     nearest_states,
     pca_projection,
+    rollout_gaps,
 )
 from tests.algos.dql.helpers import bandit_dataset
+
+TINY_DQL = {"hidden_sizes": [16, 16], "critic_hidden_sizes": [16, 16], "batch_size": 32}
 
 
 def test_energy_distance_separates_shifted_samples_and_not_equal_ones() -> None:
@@ -67,3 +72,42 @@ def test_goal_reach_rate_counts_plans_passing_near_their_goal() -> None:
     goals = np.array([[1.0, 1.2], [3.0, 3.0]])
     assert goal_reach_rate(plans, goals, slice(0, 2), radius=0.5) == 0.5
     assert goal_reach_rate(plans, goals, slice(0, 2), radius=0.1) == 0.0
+
+
+def test_best_candidates_keeps_the_highest_valued_candidate_of_a_teacher_and_of_a_habit(umaze_small: str) -> None:
+    teacher = DQL("MlpPolicy", "maze2d-umaze", seed=0, **TINY_DQL).learn(10, log_interval=0)
+    habit = HI(
+        "MlpPolicy",
+        "maze2d-umaze",
+        teacher=teacher,
+        seed=0,
+        latent_dim=8,
+        hidden_size=16,
+        batch_size=32,
+        label_candidates=4,
+        label_stored=2,
+        max_states=32,
+    ).learn(5, log_interval=0)
+    states = teacher.dataset.observations[teacher.dataset.obs_index][:7].astype(np.float32)
+    for model, sample in ((teacher, teacher.propose), (habit, habit.sample_actions)):
+        model.set_random_seed(3)
+        actions, values = sample(states, 6)
+        model.set_random_seed(3)
+        best = best_candidates(model, states, 6)
+        assert best.shape == (7, actions.shape[2])
+        np.testing.assert_array_equal(best, actions[np.arange(7), values.argmax(axis=1)])
+        assert not np.array_equal(best, actions[:, 0])  # the ranking chose, not the first draw
+
+
+def test_rollout_gaps_play_reproducible_episodes_and_measure_every_step(umaze_small: str) -> None:
+    actor = DQL("MlpPolicy", "maze2d-umaze", seed=0, **TINY_DQL).learn(10, log_interval=0)
+    other = DQL("MlpPolicy", "maze2d-umaze", seed=1, **TINY_DQL).learn(10, log_interval=0)
+    first = rollout_gaps(actor, other, "maze2d-umaze", episodes=2, seed=5)
+    again = rollout_gaps(actor, other, "maze2d-umaze", episodes=2, seed=5)
+    assert len(first) == 2
+    for gap, repeat in zip(first, again, strict=True):
+        assert gap.episode_return == repeat.episode_return
+        np.testing.assert_array_equal(gap.to_other, repeat.to_other)
+        assert gap.to_other.shape == gap.to_itself.shape and len(gap.to_other) > 0
+        assert (gap.to_itself >= 0).all() and gap.to_itself.max() > 0  # the actor samples: a second draw differs
+    assert not np.array_equal(first[0].to_other, first[1].to_other[: len(first[0].to_other)])  # seeds 5 and 6

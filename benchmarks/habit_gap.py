@@ -3,7 +3,8 @@ each of them visits.
 
 - On ``--states`` random dataset states: the habit's decision (its best of N prior samples) against
   the teacher's label (its best of ``--plans`` candidates), and the teacher's label against a second
-  label with fresh noise, the floor any habit can reach.
+  label with fresh noise, the floor any habit can reach; and how far the habit's N prior samples
+  lie from their mean (near 0: the latent does not move the action, and N buys nothing).
 - On ``--episodes`` episodes of the teacher, then of the habit: at every step, the other model's
   decision against the actor's, and the actor against itself.
 
@@ -42,7 +43,7 @@ def main() -> None:
     parser.add_argument("--task", help="default: the habit's own task")
     parser.add_argument("--plans", type=int, help="teacher candidates per label (default: the habit's own)")
     parser.add_argument("--states", type=int, default=2000)
-    parser.add_argument("--episodes", type=int, default=3)
+    parser.add_argument("--episodes", type=int, default=3, help="0: the dataset states only")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", type=Path, help="also write the numbers as JSON")
     args = parser.parse_args()
@@ -60,13 +61,17 @@ def main() -> None:
     label = best_candidates(teacher, states[rows], plans)
     relabel = best_candidates(teacher, states[rows], plans)
     decided = best_candidates(habit, states[rows], habit.n_candidates)
+    samples, _ = habit.sample_actions(states[rows], habit.n_candidates)
     results = {
         "dataset states": {
             "habit vs teacher": quantiles(np.linalg.norm(decided - label, axis=1)),
             "teacher vs itself": quantiles(np.linalg.norm(relabel - label, axis=1)),
+            "habit's samples from their mean": quantiles(
+                np.linalg.norm(samples - samples.mean(axis=1, keepdims=True), axis=2).mean(axis=1)
+            ),
         }
     }
-    for actor_name, actor, other in (("teacher", teacher, habit), ("habit", habit, teacher)):
+    for actor_name, actor, other in (("teacher", teacher, habit), ("habit", habit, teacher)) if args.episodes else ():
         gaps = rollout_gaps(actor, other, task, args.episodes, args.seed)
         results[f"{actor_name}'s episodes"] = {
             "habit vs teacher": quantiles(np.concatenate([g.to_other for g in gaps])),

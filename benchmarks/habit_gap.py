@@ -97,6 +97,8 @@ def main() -> None:
             f"| {where} | {gap['median']:.3f}, {gap['p90']:.3f} "
             f"| {floor['median']:.3f}, {floor['p90']:.3f} | {episodes} |"
         )
+    spread = results["dataset states"]["habit's samples from their mean"]
+    print(f"\nthe habit's {habit.n_candidates} prior samples lie {spread['median']:.3f} (median) from their mean")
     if args.out:
         args.out.write_text(
             json.dumps(

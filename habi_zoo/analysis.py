@@ -117,9 +117,12 @@ class RolloutGap:
     """(T,) the same between the actor's action and a second draw of the actor."""
 
 
-def rollout_gaps(actor: Any, other: Any, task: str, episodes: int, seed: int = 0) -> list[RolloutGap]:
+def rollout_gaps(
+    actor: Any, other: Any, task: str, episodes: int, seed: int = 0, max_steps: int | None = None
+) -> list[RolloutGap]:
     """Play ``episodes`` episodes of ``actor.predict`` (episode i reset with ``seed + i``, the
-    models' generators seeded once with ``seed``) and ask ``other`` for its decision at each state."""
+    models' generators seeded once with ``seed``; at most ``max_steps`` steps each, else the task's
+    own limit) and ask ``other`` for its decision at each state."""
     env = make_env(task)
     for model in (actor, other):
         model.set_random_seed(seed)
@@ -134,7 +137,7 @@ def rollout_gaps(actor: Any, other: Any, task: str, episodes: int, seed: int = 0
             to_other.append(np.linalg.norm(action - other.predict(obs, deterministic=False)[0]))
             obs, reward, terminated, truncated, _ = env.step(action)
             total += float(reward)
-            done = terminated or truncated
+            done = terminated or truncated or len(to_other) == max_steps
         gaps.append(RolloutGap(total, np.asarray(to_other), np.asarray(to_itself)))
     env.close()
     return gaps

@@ -102,12 +102,12 @@ def test_best_candidates_keeps_the_highest_valued_candidate_of_a_teacher_and_of_
 def test_rollout_gaps_play_reproducible_episodes_and_measure_every_step(umaze_small: str) -> None:
     actor = DQL("MlpPolicy", "maze2d-umaze", seed=0, **TINY_DQL).learn(10, log_interval=0)
     other = DQL("MlpPolicy", "maze2d-umaze", seed=1, **TINY_DQL).learn(10, log_interval=0)
-    first = rollout_gaps(actor, other, "maze2d-umaze", episodes=2, seed=5)
-    again = rollout_gaps(actor, other, "maze2d-umaze", episodes=2, seed=5)
+    first = rollout_gaps(actor, other, "maze2d-umaze", episodes=2, seed=5, max_steps=25)
+    again = rollout_gaps(actor, other, "maze2d-umaze", episodes=2, seed=5, max_steps=25)
     assert len(first) == 2
     for gap, repeat in zip(first, again, strict=True):
         assert gap.episode_return == repeat.episode_return
         np.testing.assert_array_equal(gap.to_other, repeat.to_other)
-        assert gap.to_other.shape == gap.to_itself.shape and len(gap.to_other) > 0
+        assert gap.to_other.shape == gap.to_itself.shape == (25,)  # maze2d-umaze runs 300 steps: cut at 25
         assert (gap.to_itself >= 0).all() and gap.to_itself.max() > 0  # the actor samples: a second draw differs
-    assert not np.array_equal(first[0].to_other, first[1].to_other[: len(first[0].to_other)])  # seeds 5 and 6
+    assert not np.array_equal(first[0].to_other, first[1].to_other)  # seeds 5 and 6

@@ -11,6 +11,7 @@ defaults:
   algo: dql
   step_cap: 200000
   eval_every: 25000
+  save_every: 5000               # a resume point; the curve keeps only its own
   eval_episodes: 20
   final_episodes: 100
   eval_envs: 10

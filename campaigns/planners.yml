@@ -12,16 +12,17 @@ defaults:
   plateau_evals: 3
   habit: {n_timesteps: 20000}
 runs:
-  - {algo: dv, task: maze2d-medium, step_cap: 100000, eval_every: 10000, min_steps: 50000, target: 80}
-  - {algo: dv, task: maze2d-large, step_cap: 100000, eval_every: 10000, min_steps: 50000, target: 80}
-  - {algo: dv, task: maze2d-umaze, step_cap: 100000, eval_every: 10000, min_steps: 50000, target: 80}
-  - {algo: dv, task: kitchen-partial-scripted, step_cap: 100000, eval_every: 10000, min_steps: 50000, target: 50}
-  - {algo: dv, task: kitchen-mixed-scripted, step_cap: 100000, eval_every: 10000, min_steps: 50000, target: 50}
+  - {algo: dv, task: maze2d-medium, step_cap: 100000, eval_every: 10000, save_every: 2000, min_steps: 50000, target: 80}
+  - {algo: dv, task: maze2d-large, step_cap: 100000, eval_every: 10000, save_every: 2000, min_steps: 50000, target: 80}
+  - {algo: dv, task: maze2d-umaze, step_cap: 100000, eval_every: 10000, save_every: 2000, min_steps: 50000, target: 80}
+  - {algo: dv, task: kitchen-partial-scripted, step_cap: 100000, eval_every: 10000, save_every: 2000, min_steps: 50000, target: 50}
+  - {algo: dv, task: kitchen-mixed-scripted, step_cap: 100000, eval_every: 10000, save_every: 2000, min_steps: 50000, target: 50}
   - &dql_maze
     algo: dql
     task: maze2d-medium
     step_cap: 200000
     eval_every: 25000
+    save_every: 5000
     min_steps: 100000
     target: 60
     rules:

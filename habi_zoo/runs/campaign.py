@@ -10,6 +10,8 @@ at any time:
 - it continues the run's folder under the campaign's log folder (an exact ``--resume``); without
   one it starts from the bundled checkpoint (``--trained-agent``, its steps counted on), and
   without that from scratch;
+- it saves a resume point every ``save_every`` steps (default ``eval_every``) and, once a segment
+  ends, keeps only the curve's checkpoints and the newest;
 - every ``eval_every`` steps it evaluates the checkpoint on ``eval_episodes`` fixed-seed episodes
   under each of the run's decision rules and appends the points to its curve,
   ``zoo/curves/<algo>-<task>.csv`` (the ``zoo/`` beside the registry);
@@ -51,7 +53,7 @@ from habi_zoo.datagen.by_task import ensure_dataset
 from habi_zoo.evaluation import EVAL_VARIANTS, evaluate, evaluate_resumable, evaluation_row, registry_results
 from habi_zoo.registry import RegistryError, bundle, load_registry, resolve, sha256_file, zoo_folder
 from habi_zoo.runs.bundling import bundle_for_inference
-from habi_zoo.runs.folders import latest_checkpoint, run_dirs
+from habi_zoo.runs.folders import drop_checkpoints, latest_checkpoint, run_dirs
 from habi_zoo.runs.train import TrainRequest, train
 
 BUNDLE_MARGIN_SE = 2.0
@@ -82,6 +84,9 @@ class CampaignRun:
     paper: float | None = None
     """The paper's score of this algorithm on the task (D4RL's data), drawn beside the curve."""
     eval_every: int = 25_000
+    save_every: int | None = None
+    """Steps between resume points inside a segment (default: ``eval_every``), so that a killed run
+    loses at most this many; those off the curve are deleted once the segment ends."""
     eval_episodes: int = 20
     final_episodes: int = 100
     eval_envs: int = 10
@@ -141,8 +146,8 @@ def load_campaign(
         if run.algo not in ALGORITHM_NAMES:
             raise ValueError(f"{path}: run {i} has algo {run.algo!r}; choose from {', '.join(ALGORITHM_NAMES)}")
         get_task(run.task)  # raises with the known tasks
-        if run.step_cap < 1 or run.eval_every < 1 or run.plateau_evals < 1:
-            raise ValueError(f"{path}: run {run.name}: step_cap, eval_every and plateau_evals must be >= 1")
+        if run.step_cap < 1 or run.eval_every < 1 or run.plateau_evals < 1 or (run.save_every or 1) < 1:
+            raise ValueError(f"{path}: run {run.name}: step_cap, eval_every, save_every and plateau_evals must be >= 1")
         runs.append(run)
     if len({r.name for r in runs}) != len(runs):
         raise ValueError(f"{path}: a campaign trains each algo and task once")
@@ -245,7 +250,8 @@ def _bundled_start(run: CampaignRun) -> str | None:
 
 def _train_to(campaign: Campaign, run: CampaignRun, step: int, report: Callable[[str], None]) -> Path:
     """Train the run to ``step`` gradient steps in all; its final model."""
-    common: dict[str, Any] = {"log_folder": campaign.log_folder, "save_freq": run.eval_every, "progress": False}
+    save_freq = run.save_every or run.eval_every
+    common: dict[str, Any] = {"log_folder": campaign.log_folder, "save_freq": save_freq, "progress": False}
     common["log_interval"] = max(1, min(1000, run.eval_every))
     if run_dirs(campaign.log_folder, run.algo, run.task):
         return train(TrainRequest(run.algo, run.task, resume=True, n_timesteps=step, **common))
@@ -365,6 +371,8 @@ def advance(campaign: Campaign, run: CampaignRun, report: Callable[[str], None] 
         started = time.perf_counter()
         _train_to(campaign, run, run.milestones(step)[0], report)
         seconds = time.perf_counter() - started
+        for run_dir in run_dirs(campaign.log_folder, run.algo, run.task)[-1:]:
+            drop_checkpoints(run_dir, keep=lambda k: k % run.eval_every == 0 or k == run.step_cap)
         step = _current_step(campaign, run)
     report(f"{run.name}: stops at step {step}: {reason}")
     outcome = _finish(campaign, run, step, reason, report)

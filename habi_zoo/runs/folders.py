@@ -8,6 +8,7 @@ checkpoint complete), CSV and TensorBoard logs, and the final ``<algo>-<task>.zi
 from __future__ import annotations
 
 import shutil
+from collections.abc import Callable
 from pathlib import Path
 
 from stable_baselines3.common.callbacks import BaseCallback
@@ -59,6 +60,19 @@ def latest_checkpoint(run_dir: Path) -> Path | None:
     checkpoints = sorted((run_dir / "checkpoints").glob("step_*.zip"), key=lambda p: int(p.stem.split("_")[1]))
     complete = [p for p in checkpoints if p.with_suffix(STATE_SUFFIX).is_file()]
     return complete[-1] if complete else None
+
+
+def drop_checkpoints(run_dir: Path, keep: Callable[[int], bool]) -> list[Path]:
+    """Delete the run's ``checkpoints/step_<k>.zip`` (and training states) whose step ``keep``
+    refuses, the newest complete one excepted: it is where the run resumes. The deleted zips."""
+    newest = latest_checkpoint(run_dir)
+    dropped = []
+    for path in sorted((run_dir / "checkpoints").glob("step_*.zip")):
+        if path != newest and not keep(int(path.stem.split("_")[1])):
+            path.with_suffix(STATE_SUFFIX).unlink(missing_ok=True)  # first: a zip without it is incomplete
+            path.unlink()
+            dropped.append(path)
+    return dropped
 
 
 def save_resumable(model: OfflineAlgorithm, folder: Path) -> Path:

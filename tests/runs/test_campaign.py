@@ -72,7 +72,7 @@ def test_a_killed_campaign_restarts_where_it_stopped_and_bundles_a_better_checkp
     evals.mkdir(parents=True)
     stale = {"name": "dql-maze2d-umaze", "episodes": 2, "seed": 0, "n_envs": 2, "normalized_score": -999.0}
     (evals / "dql-maze2d-umaze-n1.json").write_text(json.dumps([stale]))  # the old file's one-candidate record
-    spec = _spec(tmp_path)
+    spec = _spec(tmp_path, save_every=10)
     curves = tmp_path / "zoo" / "curves" / "dql-maze2d-umaze.csv"
     first = _campaign(tmp_path, spec)
     deadline = time.time() + 600
@@ -90,6 +90,8 @@ def test_a_killed_campaign_restarts_where_it_stopped_and_bundles_a_better_checkp
     assert _curve(tmp_path, spec) == [(s, "default") for s in steps]  # each point once
     run = tmp_path / "logs" / "dql" / "maze2d-umaze_1"
     assert DQL.load(run / "dql-maze2d-umaze.zip").num_timesteps == BUNDLED_STEPS + 60
+    kept = sorted(p.name for p in (run / "checkpoints").glob("*.zip"))
+    assert kept == [f"step_{s}.zip" for s in steps[1:]]  # the resume points every 10 steps are gone
     entry = load_registry(registry)["dql-maze2d-umaze"]
     assert entry.sha256 == sha256_file(tmp_path / "zoo" / "dql-maze2d-umaze.zip")  # bundled beside the copy
     assert entry.budget is not None and entry.budget["gradient_steps"] == BUNDLED_STEPS + 60

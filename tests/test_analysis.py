@@ -13,6 +13,7 @@ from habi_zoo.analysis import (
     rollout_gaps,
 )
 from tests.algos.dql.helpers import bandit_dataset
+from tests.algos.hi.test_hi import TINY_HI
 
 TINY_DQL = {"hidden_sizes": [16, 16], "critic_hidden_sizes": [16, 16], "batch_size": 32}
 
@@ -76,18 +77,9 @@ def test_goal_reach_rate_counts_plans_passing_near_their_goal() -> None:
 
 def test_best_candidates_keeps_the_highest_valued_candidate_of_a_teacher_and_of_a_habit(umaze_small: str) -> None:
     teacher = DQL("MlpPolicy", "maze2d-umaze", seed=0, **TINY_DQL).learn(10, log_interval=0)
-    habit = HI(
-        "MlpPolicy",
-        "maze2d-umaze",
-        teacher=teacher,
-        seed=0,
-        latent_dim=8,
-        hidden_size=16,
-        batch_size=32,
-        label_candidates=4,
-        label_stored=2,
-        max_states=32,
-    ).learn(5, log_interval=0)
+    habit = HI("MlpPolicy", "maze2d-umaze", teacher=teacher, seed=0, **{**TINY_HI, "max_states": 32}).learn(
+        5, log_interval=0
+    )
     states = teacher.dataset.observations[teacher.dataset.obs_index][:7].astype(np.float32)
     for model, sample in ((teacher, teacher.propose), (habit, habit.sample_actions)):
         model.set_random_seed(3)

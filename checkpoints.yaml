@@ -702,32 +702,26 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/pointmaze/medium-v2
     file: dv-maze2d-medium.zip
-    sha256: 394d7180bb5fb18d452ebda1089d39563a98e608c388ac15731fa4335046b70f
+    sha256: 4a4402fb7135df641d601c594125eb6956fa1f091fd1c7cda3a4b483d4769e8f
     bundled_path: zoo/dv-maze2d-medium.zip
     budget:
-      gradient_steps: 20000
+      gradient_steps: 40000
       paper_gradient_steps: 1000000
       profile: cpu
-      d_model: 128
-      depth: 2
-      batch_size: 64
-      ema_decay: 0.999
-      seed: 0
-      train_wall_time_s: 4495
-      eval_candidates: 10
-      eval_sampling_steps: 10
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread, two or three jobs at once
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      rule: default
+      campaign_train_seconds: 5226.3
     results:
-      normalized_score: 22.23
-      normalized_score_se: 3.549
-      paper_score: 84.822
-      paper_score_se: 8.57
+      normalized_score: 111.412
+      normalized_score_se: 3.172
+      paper_score: 147.537
+      paper_score_se: 4.111
       paper_metric: steps after the first arrival, on D4RL maze2d-medium-v1's references
-      mean_return: 94.71
-      return_se: 12.152
-      success_rate: 0.55
+      mean_return: 400.12
+      return_se: 10.863
+      success_rate: 1.0
       episodes: 100
-      decisions_per_second: 14.4
+      decisions_per_second: 20.4
       seed: 0
       n_envs: 10
       deterministic: true
@@ -736,8 +730,6 @@ checkpoints:
         n_candidates: 10
         sampling_steps: 10
       dataset_id: habi-zoo/pointmaze/medium-v2
-      note: 'CPU budget (2% of the paper''s steps); sampler saved with 10 candidates and 10 DDIM steps (paper: 50 and 20);
-        evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/medium-v2 references'
   dv-maze2d-large:
     algo: dv
     task: maze2d-large

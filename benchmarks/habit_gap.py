@@ -60,8 +60,8 @@ def main() -> None:
         model.set_random_seed(args.seed)
     label = best_candidates(teacher, states[rows], plans)
     relabel = best_candidates(teacher, states[rows], plans)
-    decided = best_candidates(habit, states[rows], habit.n_candidates)
-    samples, _ = habit.sample_actions(states[rows], habit.n_candidates)
+    samples, values = habit.sample_actions(states[rows], habit.n_candidates)  # what its predict chooses among
+    decided = samples[np.arange(len(rows)), values.argmax(axis=1)]
     results = {
         "dataset states": {
             "habit vs teacher": quantiles(np.linalg.norm(decided - label, axis=1)),

@@ -512,13 +512,22 @@ class OfflineAlgorithm(BaseAlgorithm):
             self.optimizers(),
             self._generator,
             {"num_timesteps": self.num_timesteps, "n_updates": self._n_updates},
+            self._training_tensors(),
         )
 
     def load_training_state(self, path: str | os.PathLike[str]) -> None:
         """Restore :meth:`save_training_state`; the next ``learn(..., reset_num_timesteps=False)`` continues."""
 
-        extra = load_training_state(Path(path), self.optimizers(), self._generator)
+        extra, tensors = load_training_state(Path(path), self.optimizers(), self._generator)
         self.num_timesteps, self._n_updates = int(extra["num_timesteps"]), int(extra["n_updates"])
+        self._restore_training_tensors(tensors)
+
+    def _training_tensors(self) -> dict[str, torch.Tensor]:
+        """Tensors, other than weights, that an algorithm's training goes on from (default: none)."""
+        return {}
+
+    def _restore_training_tensors(self, tensors: dict[str, torch.Tensor]) -> None:
+        """Read back :meth:`_training_tensors` (empty for a state written without them)."""
 
     @classmethod
     def load(  # type: ignore[override]

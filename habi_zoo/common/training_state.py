@@ -1,4 +1,5 @@
-"""Everything ``--resume`` needs beyond the checkpoint: optimizer states, RNG states, step counts.
+"""Everything ``--resume`` needs beyond the checkpoint: optimizer states, RNG states, step counts,
+and tensors an algorithm trains on that are not weights (HI's labels of visited states).
 
 Written as ``<checkpoint>.state.safetensors`` (tensors) with a JSON header in its metadata, so it
 stays pickle-free like the checkpoint itself.
@@ -44,11 +45,19 @@ def _restore_optimizer(
     optimizer.load_state_dict({"state": state, "param_groups": header["param_groups"]})
 
 
+MODEL_PREFIX = "model/"
+
+
 def save_training_state(
-    path: Path, optimizers: dict[str, torch.optim.Optimizer], generator: torch.Generator, extra: dict[str, Any]
+    path: Path,
+    optimizers: dict[str, torch.optim.Optimizer],
+    generator: torch.Generator,
+    extra: dict[str, Any],
+    model_tensors: dict[str, torch.Tensor] | None = None,
 ) -> None:
-    """Write optimizer and generator states plus ``extra`` (JSON) atomically."""
+    """Write optimizer and generator states, ``extra`` (JSON) and ``model_tensors`` atomically."""
     tensors: dict[str, torch.Tensor] = {"generator": generator.get_state()}
+    tensors.update({MODEL_PREFIX + name: t.detach().cpu().contiguous() for name, t in (model_tensors or {}).items()})
     header: dict[str, Any] = {"optimizers": {}, "extra": extra}
     for name, optimizer in optimizers.items():
         opt_tensors, opt_header = _flatten_optimizer(name, optimizer)
@@ -61,15 +70,16 @@ def save_training_state(
 
 def load_training_state(
     path: Path, optimizers: dict[str, torch.optim.Optimizer], generator: torch.Generator
-) -> dict[str, Any]:
-    """Restore what :func:`save_training_state` wrote; returns its ``extra``."""
+) -> tuple[dict[str, Any], dict[str, torch.Tensor]]:
+    """Restore what :func:`save_training_state` wrote; returns its ``extra`` and ``model_tensors``."""
 
     with safe_open(str(path), framework="pt") as f:
         header = json.loads((f.metadata() or {})["header"])
     tensors = load_file(str(path))
     generator.set_state(tensors.pop("generator"))
+    model_tensors = {k[len(MODEL_PREFIX) :]: tensors.pop(k) for k in list(tensors) if k.startswith(MODEL_PREFIX)}
     if set(header["optimizers"]) != set(optimizers):
         raise ValueError(f"{path} holds optimizers {sorted(header['optimizers'])}, the model has {sorted(optimizers)}")
     for name, optimizer in optimizers.items():
         _restore_optimizer(name, optimizer, tensors, header["optimizers"][name])
-    return dict(header["extra"])
+    return dict(header["extra"]), model_tensors

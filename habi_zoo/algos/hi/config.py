@@ -40,6 +40,13 @@ class HIConfig(AlgoConfig):
     max_states: int | None = None
     """Label a random subset of this many dataset states (recorded), for slow teachers."""
     label_seed: int = 0
+    visit_rounds: int = 0
+    """Rounds of labels on the states the habit itself visits in its task (DAgger; not in the
+    Habi paper): 0 trains on dataset states only, as the paper does."""
+    visit_every: int = 5000
+    """Gradient steps between rounds: round r plays at step r * visit_every."""
+    visit_episodes: int = 10
+    """Episodes the habit plays per round; the teacher labels every state it decided in."""
     normalize_obs: bool = True
 
     def validate(self) -> None:
@@ -52,6 +59,8 @@ class HIConfig(AlgoConfig):
             "label_candidates",
             "label_stored",
             "label_batch_size",
+            "visit_every",
+            "visit_episodes",
         ):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
@@ -61,6 +70,8 @@ class HIConfig(AlgoConfig):
             )
         if self.max_states is not None and self.max_states < 1:
             raise ValueError(f"max_states must be >= 1 or None, got {self.max_states}")
+        if self.visit_rounds < 0:
+            raise ValueError(f"visit_rounds must be >= 0, got {self.visit_rounds}")
         if self.fixed_beta is not None and self.fixed_beta < 0:
             raise ValueError(f"fixed_beta must be >= 0, got {self.fixed_beta}")
 

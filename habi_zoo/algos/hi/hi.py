@@ -4,7 +4,8 @@ Stage 1 labels dataset states with the teacher (N=50 candidates, their values, t
 Stage 2 trains a prior p(z|s), a posterior q(z|s,a*) and a decoder on
 MSE(decoder(z_q), a*) + beta KL(q || p) with an adaptive beta, and a latent critic Q(z, a) on the
 teacher's values. A decision samples N latents from the prior, decodes them and keeps the action
-the critic likes best.
+the critic likes best. Optionally (``visit_rounds``, not in the paper) the teacher also labels the
+states the habit visits in its task, round by round, as DAgger does.
 """
 
 from __future__ import annotations
@@ -37,8 +38,10 @@ from habi_zoo.algos.hi.labeling import (
 from habi_zoo.algos.hi.onnx_kernel import OnnxHabit
 from habi_zoo.algos.hi.policies import HIPolicy
 from habi_zoo.algos.hi.sharded_labeling import label_on_ray
+from habi_zoo.algos.hi.visits import Visits, visited_states
 from habi_zoo.common.noise import NoiseSource, NoiseStreams
 from habi_zoo.common.optim import adam
+from habi_zoo.envs.make_env import make_env
 
 
 def load_teacher(teacher: Any, device: torch.device | str = "auto") -> Any:
@@ -88,6 +91,8 @@ class HI(OfflineAlgorithm):
         if teacher is not None:
             self.set_teacher(teacher)
         self.labels: Labels | None = None
+        self.visits: Visits | None = None
+        """Labels of states the habit visited (``visit_rounds``), kept in the training state."""
         self.label_cache = default_cache_dir() if label_cache is True else (Path(label_cache) if label_cache else None)
         super().__init__(policy, dataset, **kwargs)
         if teacher_name is None and isinstance(teacher, str | os.PathLike):
@@ -209,17 +214,72 @@ class HI(OfflineAlgorithm):
             def tensor(x: np.ndarray) -> torch.Tensor:
                 return torch.as_tensor(np.ascontiguousarray(x), dtype=torch.float32, device=self.device)
 
-            values = labels.values
+            states, best = data.observations[labels.state_index], labels.best_actions
+            candidates, values = labels.actions, labels.values
+            if self.visits is not None and len(self.visits):
+                visited = self.visits.labels
+                states = np.concatenate([states, self.visits.states[visited.state_index]])
+                best = np.concatenate([best, visited.best_actions])
+                candidates = np.concatenate([candidates, visited.actions])
+                values = np.concatenate([values, visited.values])
             mean, std = float(values.mean()), max(float(values.std()), 1e-6)
             self._train = {
-                "obs": tensor(self.obs_normalizer.normalize(data.observations[labels.state_index])),
-                "best": tensor(self.scale_action(labels.best_actions)),
-                "candidates": tensor(self.scale_action(labels.actions)),
+                "obs": tensor(self.obs_normalizer.normalize(states)),
+                "best": tensor(self.scale_action(best)),
+                "candidates": tensor(self.scale_action(candidates)),
                 "values": tensor((values - mean) / std),  # the critic only ranks; standardize its targets
             }
         return self._train
 
+    def visit_due(self) -> bool:
+        """Whether a round of visited-state labels is due before the next gradient step."""
+        cfg = self.config
+        if cfg.visit_rounds == 0 or self.num_timesteps == 0 or self.num_timesteps % cfg.visit_every:
+            return False
+        done = self.visits.rounds if self.visits is not None else 0
+        return done < min(cfg.visit_rounds, self.num_timesteps // cfg.visit_every)
+
+    def visit(self) -> Visits:
+        """One round: play ``visit_episodes`` episodes of the habit in its task's env, label every
+        state it decided in with the teacher (``label_candidates`` each), add them to the training set.
+
+        Round r's episodes reset with seeds ``label_seed + 10_000 r + i`` and decide with
+        per-episode noise, so a round is reproducible and leaves the training generator alone.
+        """
+        cfg = self.config
+        if self.teacher is None:
+            raise RuntimeError("visit_rounds need the teacher: HI(policy, dataset, teacher=...)")
+        if self.task_name is None:
+            raise RuntimeError("visit_rounds need the dataset's task, to play the habit in its env")
+        visits = self.visits or Visits.empty(self.obs_dim, self.act_dim, cfg.label_stored)
+        number = visits.rounds + 1
+        seeds = [cfg.label_seed + 10_000 * number + i for i in range(cfg.visit_episodes)]
+        env = make_env(self.task_name)
+        try:
+            states = visited_states(self, env, seeds)
+        finally:
+            env.close()
+        labels = label_states(
+            self.teacher,
+            states,
+            np.arange(len(states)),
+            cfg.label_candidates,
+            cfg.label_stored,
+            cfg.label_batch_size,
+            None,
+            None,
+            progress=False,
+            seed=cfg.label_seed + 1_000_000 * number,
+        )
+        self.visits = visits.extended(states, labels)
+        self._train = None
+        if self.verbose > 0:
+            print(f"HI visit round {number}: {len(states)} states labeled, {len(self.visits)} visited in all")
+        return self.visits
+
     def train_step(self) -> dict[str, float]:
+        if self.visit_due():
+            self.visit()
         cfg, nets, data = self.config, self.policy, self._training_data()
         g = self._generator
         idx = torch.randint(0, data["obs"].shape[0], (cfg.batch_size,), device=self.device, generator=g)
@@ -318,6 +378,13 @@ class HI(OfflineAlgorithm):
             z, scaled = self.policy.habitual_actions(normalized, noise)
             values = self.policy.critic(z, scaled) if self.config.use_critic else torch.zeros(z.shape[:2])
         return self.unscale_action(scaled.numpy()), values.numpy()
+
+    def _training_tensors(self) -> dict[str, torch.Tensor]:
+        return self.visits.to_tensors() if self.visits is not None else {}
+
+    def _restore_training_tensors(self, tensors: dict[str, torch.Tensor]) -> None:
+        self.visits = Visits.from_tensors(tensors) if tensors else None
+        self._train = None
 
     def _extra_checkpoint_fields(self) -> dict[str, Any]:
         return {"teacher_rule": self.teacher_rule}

@@ -273,8 +273,6 @@ class HI(OfflineAlgorithm):
         )
         self.visits = visits.extended(states, labels)
         self._train = None
-        if self.verbose > 0:
-            print(f"HI visit round {number}: {len(states)} states labeled, {len(self.visits)} visited in all")
         return self.visits
 
     def train_step(self) -> dict[str, float]:
@@ -311,6 +309,8 @@ class HI(OfflineAlgorithm):
             beta_loss.backward()
             self.beta_optimizer.step()
         metrics = {"recon": recon.item(), "kl": kl.item(), "beta": float(beta)}
+        if cfg.visit_rounds:
+            metrics["visited_states"] = float(len(self.visits) if self.visits is not None else 0)
 
         if cfg.use_critic:
             k = data["candidates"].shape[1]

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import csv
 from pathlib import Path
 
 import numpy as np
 import pytest
 import torch
+from stable_baselines3.common.logger import configure
 
 from habi_zoo import DQL, HI
 from habi_zoo.algos.hi.labeling import Labels
@@ -59,11 +61,14 @@ def test_visits_extend_round_by_round_and_survive_the_training_state_format() ->
     np.testing.assert_array_equal(back.labels.actions, visits.labels.actions)
 
 
-def test_visit_rounds_add_the_habits_own_states_at_their_steps(umaze_teacher: DQL) -> None:
+def test_visit_rounds_add_the_habits_own_states_at_their_steps(umaze_teacher: DQL, tmp_path: Path) -> None:
     habit = HI("MlpPolicy", "maze2d-umaze", teacher=umaze_teacher, seed=0, label_cache=None, **VISITING)
     habit.learn(4, log_interval=0)
     assert habit.visits is None  # round 1 plays before step 5, not after step 4
-    habit.learn(6, log_interval=0, reset_num_timesteps=False)
+    habit.set_logger(configure(str(tmp_path), ["csv"]))
+    habit.learn(6, log_interval=1, reset_num_timesteps=False)
+    logged = [float(row["train/visited_states"]) for row in csv.DictReader((tmp_path / "progress.csv").open())]
+    assert logged == [300.0] * 4 + [600.0] * 2  # steps 5-8, then 9-10
     assert habit.visits is not None and habit.visits.rounds == 2  # at steps 4 and 8; visit_rounds caps it
     assert len(habit.visits) == 2 * 300  # one 300-step umaze episode per round
     assert habit._training_data()["obs"].shape[0] == 64 + 600

@@ -155,6 +155,15 @@ def library_versions() -> dict[str, str]:
     }
 
 
+ZIP_TIME = (1980, 1, 1, 0, 0, 0)
+
+
+def same_contents(first: str | os.PathLike[str], second: str | os.PathLike[str]) -> bool:
+    """Whether two checkpoint files hold the same header and weights, whatever their zip metadata."""
+    with zipfile.ZipFile(first) as a, zipfile.ZipFile(second) as b:
+        return all(a.read(member) == b.read(member) for member in (CONFIG_MEMBER, WEIGHTS_MEMBER))
+
+
 def write_checkpoint(
     path: str | os.PathLike[str], header: CheckpointHeader | dict[str, Any], tensors: dict[str, torch.Tensor]
 ) -> Path:
@@ -176,8 +185,9 @@ def write_checkpoint(
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
         with os.fdopen(fd, "wb") as raw, zipfile.ZipFile(raw, "w", zipfile.ZIP_STORED) as zf:
-            zf.writestr(CONFIG_MEMBER, json.dumps(config, indent=2, sort_keys=True))
-            zf.writestr(WEIGHTS_MEMBER, weights)
+            # a fixed member time: the same model saved twice is the same file (sha256-keyed caches)
+            zf.writestr(zipfile.ZipInfo(CONFIG_MEMBER, ZIP_TIME), json.dumps(config, indent=2, sort_keys=True))
+            zf.writestr(zipfile.ZipInfo(WEIGHTS_MEMBER, ZIP_TIME), weights)
         os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes the file private; a checkpoint is not
         os.replace(tmp, path)
     except BaseException:

@@ -46,7 +46,7 @@ import yaml
 
 from habi_zoo.algos import ALGORITHM_NAMES, algorithm_class, load_model
 from habi_zoo.algos.hyperparams import load_hyperparams
-from habi_zoo.common.checkpoint import CheckpointError, read_header
+from habi_zoo.common.checkpoint import CheckpointError, read_header, same_contents
 from habi_zoo.common.files import atomic_write_text
 from habi_zoo.data.tasks import get_task
 from habi_zoo.datagen.by_task import ensure_dataset
@@ -407,10 +407,14 @@ def _bundle_if_better(campaign: Campaign, run: CampaignRun, step: int, report: C
     model = load_model(str(_current_model(campaign, run)), **run.rules.get(rule_name, {}))
     candidate_file = campaign.log_folder / "candidates" / f"{run.name}-step{step}-{rule_name}.zip"
     model.save(candidate_file, inference_only=True)  # the rule becomes the file's own inference settings
-    row = _evaluate(campaign, candidate_file, run, {}, run.final_episodes)
-    outcome: dict[str, Any] = {"run": asdict(run), "step": step, "rule": rule_name, "final": row}
     entry = load_registry().get(run.name)
     incumbent = entry.results if entry is not None and entry.status == "bundled" else None
+    if incumbent is not None and same_contents(candidate_file, resolve(run.name)):
+        # bundled by an earlier call killed before it wrote the outcome (e.g. during the habit)
+        report(f"{run.name}: the bundled file is already this checkpoint ({incumbent['normalized_score']:.1f})")
+        return {"run": asdict(run), "step": step, "rule": rule_name, "final": _bundled_row(run.name), "bundled": True}
+    row = _evaluate(campaign, candidate_file, run, {}, run.final_episodes)
+    outcome: dict[str, Any] = {"run": asdict(run), "step": step, "rule": rule_name, "final": row}
     if entry is None or not beats(row, incumbent):
         shown = f"{incumbent['normalized_score']:.1f}" if incumbent else "none"
         report(f"{run.name}: {row.get('normalized_score', float('nan')):.1f} does not beat the bundled {shown}")
@@ -423,6 +427,15 @@ def _bundle_if_better(campaign: Campaign, run: CampaignRun, step: int, report: C
     report(f"{run.name}: bundled at {row['normalized_score']:.1f} (was {incumbent and incumbent['normalized_score']})")
     outcome["bundled"] = True
     return outcome
+
+
+def _bundled_row(name: str) -> dict[str, Any]:
+    """The evaluation row recorded for the bundled file of ``name`` (zoo/evals), else its registry results."""
+    path = zoo_folder() / "evals" / f"{name}.json"
+    if path.is_file():
+        [row] = json.loads(path.read_text())
+        return dict(row)
+    return dict(load_registry()[name].results or {})
 
 
 def bundle_latest(

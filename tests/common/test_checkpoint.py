@@ -11,6 +11,7 @@ from habi_zoo.common.checkpoint import (
     CheckpointError,
     load_state_strict,
     read_checkpoint,
+    same_contents,
     write_checkpoint,
 )
 
@@ -42,6 +43,16 @@ def _rewrite(path: Path, config: dict | None = None, weights: bytes | None = Non
     with zipfile.ZipFile(path, "w") as zf:
         for name, data in members.items():
             zf.writestr(name, data)
+
+
+def test_the_same_model_saved_twice_is_the_same_file_and_same_contents_ignores_zip_metadata(tmp_path: Path) -> None:
+    first = _write(tmp_path / "a")
+    second = _write(tmp_path / "b")
+    assert first.read_bytes() == second.read_bytes()  # no save time inside: sha256-keyed caches hit
+    _rewrite(second)  # the same members, written with this moment's zip timestamps
+    assert first.read_bytes() != second.read_bytes() and same_contents(first, second)
+    other = write_checkpoint(tmp_path / "c", {"algorithm": "DQL", "seed": 1}, {"w": torch.zeros(2, 3)})
+    assert not same_contents(first, other)
 
 
 def test_flipped_weight_byte_is_refused(tmp_path: Path) -> None:

@@ -175,9 +175,31 @@ def test_a_run_still_training_bundles_its_latest_point_and_trains_on(
     assert entry.budget is not None and entry.budget["gradient_steps"] == trained
     assert entry.sha256 == sha256_file(tmp_path / "zoo" / "dql-maze2d-umaze.zip")
     assert not (tmp_path / "logs" / "outcomes").exists()  # the run is not finished
-    again = bundle()  # the same file again is no clear gain
-    assert again.returncode == 0 and "does not beat the bundled" in again.stdout
+    again = bundle()  # the same file again: recognised, not evaluated again
+    assert again.returncode == 0 and "the bundled file is already this checkpoint" in again.stdout
     assert load_registry(registry)["dql-maze2d-umaze"].sha256 == entry.sha256
+
+
+def test_a_run_killed_after_bundling_its_teacher_restarts_at_its_habit_without_evaluating_again(
+    umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from habi_zoo.runs.campaign import advance, outcome_path
+
+    registry = _registry(tmp_path, monkeypatch, bundled_score=-1000.0)
+    campaign = load_campaign(_spec(tmp_path, step_cap=BUNDLED_STEPS), curves_dir=tmp_path / "zoo" / "curves")
+    [run] = campaign.runs
+    first = advance(campaign, run, print)  # stops at its cap at once: the final evaluation bundles it
+    assert first["bundled"] and first["final"]["episodes"] == 4
+    bundled = load_registry(registry)["dql-maze2d-umaze"].sha256
+    outcome_path(campaign, run).unlink()  # killed before the outcome was written, e.g. in the habit
+    evaluations = sorted((campaign.log_folder / "evals").iterdir())
+    reports: list[str] = []
+    again = advance(campaign, run, reports.append)
+    assert again["bundled"], reports  # so the habit of the bundled teacher follows
+    assert any("already this checkpoint" in line for line in reports)
+    assert again["final"]["normalized_score"] == pytest.approx(first["final"]["normalized_score"], abs=1e-3)
+    assert sorted((campaign.log_folder / "evals").iterdir()) == evaluations  # no episode played again
+    assert load_registry(registry)["dql-maze2d-umaze"].sha256 == bundled
 
 
 def test_habit_trains_from_the_bundled_teacher_and_bundles_a_better_habit(

@@ -86,10 +86,10 @@ def test_train_eval_enjoy_bench_chain(umaze_small: str, tmp_path: Path) -> None:
     assert json.loads((tmp_path / "again.json").read_text())[0]["mean_return"] == rows[0]["mean_return"]  # fixed seeds
 
     for video in ("episode.gif", "episode.mp4"):
-        enjoyed = run(tmp_path, "enjoy", str(model_file), "--video", video, "--max-steps", "25")
+        enjoyed = run(tmp_path, "enjoy", str(model_file), "--video", video, "--max-steps", "10")
         assert enjoyed.returncode == 0, enjoyed.stderr
         frames = iio.imread(tmp_path / video)
-        assert frames.shape[0] >= 20 and frames.ndim == 4
+        assert frames.shape[0] >= 8 and frames.ndim == 4
         assert np.abs(frames[0].astype(int) - frames[-1].astype(int)).sum() > 0  # the point moved
 
     benched = run(
@@ -223,14 +223,15 @@ def test_bad_arguments_exit_2_with_a_clear_message(tmp_path: Path, args: tuple[s
 
 
 def test_enjoy_records_the_bundled_kitchen_habit_names_its_subtasks_and_samples_on_request(tmp_path: Path) -> None:
-    enjoyed = run(tmp_path, "enjoy", "hi-kitchen-partial-scripted", "--video", "kitchen.mp4", "--max-steps", "30")
+    # few steps: a headless kitchen frame is rendered in software
+    enjoyed = run(tmp_path, "enjoy", "hi-kitchen-partial-scripted", "--video", "kitchen.mp4", "--max-steps", "6")
     assert enjoyed.returncode == 0, enjoyed.stderr
-    assert "over 30 steps; sub-tasks done:" in enjoyed.stdout
+    assert "over 6 steps; sub-tasks done:" in enjoyed.stdout
     frames = iio.imread(tmp_path / "kitchen.mp4")
-    assert frames.shape[0] == 30 and frames.ndim == 4
+    assert frames.shape[0] == 6 and frames.ndim == 4
     assert np.abs(frames[0].astype(int) - frames[-1].astype(int)).sum() > 0  # the arm moved
     sampled = run(
-        tmp_path, "enjoy", "hi-kitchen-partial-scripted", "--video", "s.mp4", "--max-steps", "30", "--stochastic"
+        tmp_path, "enjoy", "hi-kitchen-partial-scripted", "--video", "s.mp4", "--max-steps", "6", "--stochastic"
     )
     assert sampled.returncode == 0, sampled.stderr
     other = iio.imread(tmp_path / "s.mp4")

@@ -49,7 +49,7 @@ def _as_dict(flat: np.ndarray) -> dict[str, np.ndarray]:
 def maze_dv(umaze_small: str) -> tuple[DV, DV, OfflineDataset]:
     data = load_dataset("maze2d-umaze")
     untrained = DV("MlpPolicy", data, seed=0, **MAZE_DV)
-    trained = DV("MlpPolicy", data, seed=0, **MAZE_DV).learn(2000, log_interval=0)  # about 40 s here
+    trained = DV("MlpPolicy", data, seed=0, **MAZE_DV).learn(2000, log_interval=0)
     return trained, untrained, data
 
 

@@ -1242,26 +1242,31 @@ checkpoints:
     dataset_id: habi-zoo/hopper/medium-v0
     teacher: dql-hopper-medium
     file: hi-hopper-medium.zip
-    sha256: 82a41738871cb45d3b87b0e75a490d6fcab89cdb42472cf6f59d1ab389ba50f3
+    sha256: b0b93ec56e99abd079f4f34be1f6dc52069c36c5e971d3313925ac3bc7fa82ef
     bundled_path: zoo/hi-hopper-medium.zip
     budget:
-      gradient_steps: 20000
+      gradient_steps: 40000
       paper_gradient_steps: 1000000
       profile: cpu
-      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread
       teacher: dql-hopper-medium
-      train_wall_time_s: 1022.6
+      train_wall_time_s: 1580
+      labeled_states: 100000
+      visit_rounds: 19
+      visit_every: 2000
+      visit_episodes: 20
+      visited_states: 139541
     results:
-      normalized_score: 23.08
-      normalized_score_se: 0.076
-      paper_score: 23.08
-      paper_score_se: 0.076
+      normalized_score: 54.866
+      normalized_score_se: 0.931
+      paper_score: 54.866
+      paper_score_se: 0.931
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 730.881
-      return_se: 2.468
+      mean_return: 1765.37
+      return_se: 30.292
       success_rate: null
       episodes: 100
-      decisions_per_second: 5445.0
+      decisions_per_second: 5954.6
       seed: 0
       n_envs: 10
       deterministic: true
@@ -1270,6 +1275,27 @@ checkpoints:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/hopper/medium-v0
+      n1:
+        normalized_score: 48.577
+        normalized_score_se: 0.574
+        paper_score: 48.577
+        paper_score_se: 0.574
+        paper_metric: D4RL's references (d4rl/infos.py)
+        mean_return: 1560.692
+        return_se: 18.674
+        success_rate: null
+        episodes: 100
+        decisions_per_second: 14011.3
+        seed: 0
+        n_envs: 10
+        deterministic: true
+        noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/hopper/medium-v0
+      note: habitized from dql-hopper-medium with 19 rounds of teacher labels on the habit's own states (visit_rounds; habi-zoo's
+        option, not the paper's HI)
   hi-hopper-medium-replay:
     algo: hi
     task: hopper-medium-replay

@@ -20,7 +20,7 @@ defaults:
   rules:
     ema-argmax: {inference_actor: ema, selection: argmax}
     online-softmax: {inference_actor: online, selection: softmax}   # the published rule
-  habit: {n_timesteps: 20000}
+  habit: {}                      # HI with its hyperparams/hi.yml recipe and budget for the task
 runs:
   # first the two the issue names, to a 200,000-step cap, with their curves
   - {task: hopper-medium, target: 82, paper: 102.3}

@@ -47,11 +47,21 @@ kitchen-mixed-scripted: *dv_taught_kitchen
 
 # Locomotion CPU profile: label a recorded random subset of 100,000 states (20k steps of batch 256
 # see each about 50 times) with 50 DQL candidates each.
-hopper-medium: &dql_taught_locomotion
+halfcheetah-medium: &dql_taught_locomotion
   cpu: {n_timesteps: 20000, beta_learning_rate: 0.02, max_states: 100000}
+# hopper-medium adds the teacher's labels of the habit's own states (visit_rounds, not in the paper):
+# a hopper habit of dataset labels alone falls (23.1 against its teacher's 65.5; all 999,000 states
+# 23.5), with 19 rounds of 20 episodes and 40k steps it scores 54.9 (docs/results.md).
+hopper-medium:
+  cpu:
+    n_timesteps: 40000
+    beta_learning_rate: 0.02
+    max_states: 100000
+    visit_rounds: 19
+    visit_every: 2000
+    visit_episodes: 20
 hopper-medium-replay: *dql_taught_locomotion
 hopper-medium-expert: *dql_taught_locomotion
-halfcheetah-medium: *dql_taught_locomotion
 halfcheetah-medium-replay: *dql_taught_locomotion
 halfcheetah-medium-expert: *dql_taught_locomotion
 walker2d-medium: *dql_taught_locomotion

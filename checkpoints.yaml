@@ -1070,32 +1070,32 @@ checkpoints:
     dataset_id: habi-zoo/pointmaze/medium-v2
     teacher: dv-maze2d-medium
     file: hi-maze2d-medium.zip
-    sha256: b30d8c0df1b462cf1c44ecadfc4f20ac31cd512986ee910158d870428aa9f583
+    sha256: 3509e25621c1eeb9d64086944961716d3b3c470cb770a8751f7a751a985fddbd
     bundled_path: zoo/hi-maze2d-medium.zip
     budget:
       gradient_steps: 20000
       paper_gradient_steps: 1000000
       profile: cpu
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread
+      teacher: dv-maze2d-medium
+      train_wall_time_s: 2256
       labeled_states: 20000
       teacher_candidates: 20
-      stored_candidates: 20
-      latent_dim: 256
-      hidden_size: 256
-      seed: 0
-      train_wall_time_s: 474
-      labeling_wall_time_s: about 1640 (DV teacher, 10 plans x 10 DDIM steps, two jobs at once)
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      visit_rounds: 3
+      visit_every: 5000
+      visit_episodes: 5
+      visited_states: 9000
     results:
-      normalized_score: 68.379
-      normalized_score_se: 7.085
-      paper_score: 90.725
-      paper_score_se: 9.185
+      normalized_score: 106.994
+      normalized_score_se: 5.129
+      paper_score: 144.07
+      paper_score_se: 6.739
       paper_metric: steps after the first arrival, on D4RL maze2d-medium-v1's references
-      mean_return: 252.75
-      return_se: 24.264
-      success_rate: 0.53
+      mean_return: 384.99
+      return_se: 17.565
+      success_rate: 0.86
       episodes: 100
-      decisions_per_second: 7768.0
+      decisions_per_second: 5246.7
       seed: 0
       n_envs: 10
       deterministic: true
@@ -1104,8 +1104,27 @@ checkpoints:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/pointmaze/medium-v2
-      note: CPU budget, habitized from the bundled dv-maze2d-medium (20,000 labeled states, 20 teacher candidates each); evaluated
-        with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/medium-v2 references
+      n1:
+        normalized_score: 107.741
+        normalized_score_se: 4.759
+        paper_score: 143.669
+        paper_score_se: 6.138
+        paper_metric: steps after the first arrival, on D4RL maze2d-medium-v1's references
+        mean_return: 387.55
+        return_se: 16.298
+        success_rate: 0.94
+        episodes: 100
+        decisions_per_second: 15712.9
+        seed: 0
+        n_envs: 10
+        deterministic: true
+        noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/pointmaze/medium-v2
+      note: habitized from the 40,000-step dv-maze2d-medium with 3 rounds of teacher labels on the habit's own states (visit_rounds;
+        habi-zoo's option, not the paper's HI)
   hi-dql-maze2d-medium:
     algo: hi
     task: maze2d-medium

@@ -31,7 +31,21 @@ maze2d-umaze: &dv_taught
   teacher_algo: dv
   label_stored: 20
   cpu: {n_timesteps: 20000, beta_learning_rate: 0.02, max_states: 20000, label_candidates: 20}
-maze2d-medium: *dv_taught
+# maze2d-medium adds 3 rounds of the teacher's labels on 5 habit episodes (visit_rounds, not in the
+# paper; 9,000 more DV labels): the dataset's planner picked a new goal on arrival, so without them
+# the habit of the 40k-step DV never learns to stop at the goal (46.0 against its teacher's 111.4;
+# with them 107.0, docs/results.md). Not measured on umaze and large yet.
+maze2d-medium:
+  teacher_algo: dv
+  label_stored: 20
+  cpu:
+    n_timesteps: 20000
+    beta_learning_rate: 0.02
+    max_states: 20000
+    label_candidates: 20
+    visit_rounds: 3
+    visit_every: 5000
+    visit_episodes: 5
 maze2d-large: *dv_taught
 kitchen-complete: *dv_taught
 kitchen-partial: *dv_taught

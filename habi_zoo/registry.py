@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
+import json
 import os
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
@@ -19,6 +20,7 @@ from typing import Any
 import yaml
 
 from habi_zoo.common.checkpoint import read_header
+from habi_zoo.common.files import atomic_write_text
 from habi_zoo.common.naming import did_you_mean
 from habi_zoo.data.tasks import TASKS
 from habi_zoo.resources import checkpoints_file, resource_path
@@ -236,6 +238,30 @@ def resolve(name_or_path: str | os.PathLike[str], algo: str | None = None) -> Pa
 def zoo_folder(registry: Path | None = None) -> Path:
     """Where :func:`bundle` writes a registry's files: ``zoo/`` beside its ``checkpoints.yaml``."""
     return (registry or registry_path()).parent / "zoo"
+
+
+def eval_record_path(name: str, variant: str = "") -> Path:
+    """``zoo/evals/<name><variant>.json``: the evaluation behind a bundled file's results
+    (``variant`` e.g. ``-n1``)."""
+    return zoo_folder() / "evals" / f"{name}{variant}.json"
+
+
+def write_eval_record(name: str, row: dict[str, Any], variant: str = "") -> Path:
+    """Record an evaluation row (with its per-episode returns and action digests) as the bundled
+    ``name``'s, in :func:`eval_record_path`."""
+    path = eval_record_path(name, variant)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(path, json.dumps([row | {"name": name}], indent=2))
+    return path
+
+
+def read_eval_record(name: str, variant: str = "") -> dict[str, Any] | None:
+    """The row :func:`write_eval_record` wrote, or None."""
+    path = eval_record_path(name, variant)
+    if not path.is_file():
+        return None
+    [row] = json.loads(path.read_text())
+    return dict(row)
 
 
 def _bundled(relative: str) -> Path | None:

@@ -290,3 +290,33 @@ def test_list_prints_a_table_and_json(hub: FakeHub) -> None:
     parsed = json.loads(as_json.stdout)
     assert parsed and {r["algo"] for r in parsed} == {"dv"}
     assert {r["name"] for r in parsed} == {n for n, e in load_registry().items() if e.algo == "dv"}
+
+
+def test_the_bundle_command_records_its_evaluations_beside_the_bundled_file(
+    umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from habi_zoo.cli.zoo import bundle_main
+    from habi_zoo.registry import read_eval_record
+
+    registry = tmp_path / "checkpoints.yaml"
+    shutil.copy(checkpoints_file(), registry)
+    monkeypatch.setenv("HABI_ZOO_REGISTRY", str(registry))
+    DQL("MlpPolicy", "maze2d-umaze", seed=0, **TINY).learn(5, log_interval=0).save(tmp_path / "run.zip")
+    for file, score in (("eval.json", 12.5), ("n1.json", 9.5)):
+        row = {
+            "name": str(tmp_path / "run.zip"),
+            "normalized_score": score,
+            "mean_return": 2.5,
+            "episodes": 4,
+            "decisions_per_second": 100.0,
+            "returns": [1, 2, 3, 4],
+        }
+        (tmp_path / file).write_text(json.dumps([row]))
+    argv = [NAME, str(tmp_path / "run.zip"), "--eval", str(tmp_path / "eval.json")]
+    assert bundle_main([*argv, "--extra-eval", f"n1={tmp_path / 'n1.json'}"]) == 0
+    main, n1 = read_eval_record(NAME), read_eval_record(NAME, "-n1")
+    assert main is not None and (main["name"], main["normalized_score"], main["returns"]) == (NAME, 12.5, [1, 2, 3, 4])
+    assert n1 is not None and n1["normalized_score"] == 9.5
+    assert (tmp_path / "zoo" / "evals" / f"{NAME}.json").is_file()  # beside the registry in use
+    results = load_registry(registry)[NAME].results
+    assert results is not None and results["normalized_score"] == 12.5 and results["n1"]["normalized_score"] == 9.5

@@ -13,7 +13,7 @@ from habi_zoo.algos import ALGORITHM_NAMES
 from habi_zoo.algos.hyperparams import parse_overrides
 from habi_zoo.evaluation import registry_results
 from habi_zoo.hub import download, registry_rows, upload
-from habi_zoo.registry import RegistryError, record_results
+from habi_zoo.registry import RegistryError, record_results, write_eval_record
 from habi_zoo.runs.bundling import bundle_for_inference
 
 LIST_COLUMNS = ("name", "status", "task", "dataset", "score", "decisions/s", "file")
@@ -105,14 +105,19 @@ def upload_main(argv: Sequence[str] | None = None) -> int:
     return 0
 
 
-def eval_results(path: Path, name: str | None = None) -> dict[str, Any]:
-    """The registry's ``results`` from a ``habi-zoo eval --json`` file: its row for ``name`` (or its only row)."""
+def eval_row(path: Path, name: str | None = None) -> dict[str, Any]:
+    """A ``habi-zoo eval --json`` file's row for ``name`` (or its only row)."""
     rows = json.loads(path.read_text())
     if name is not None:
         rows = [r for r in rows if Path(str(r["name"])).stem == Path(name).stem] or rows
     if len(rows) != 1:
         raise ValueError(f"{path} has {len(rows)} rows; name the model to take with --eval-name")
-    return registry_results(rows[0])
+    return dict(rows[0])
+
+
+def eval_results(path: Path, name: str | None = None) -> dict[str, Any]:
+    """The registry's ``results`` from a ``habi-zoo eval --json`` file: its row for ``name`` (or its only row)."""
+    return registry_results(eval_row(path, name))
 
 
 def bundle_main(argv: Sequence[str] | None = None) -> int:
@@ -137,16 +142,19 @@ def bundle_main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     try:
-        results = (
-            eval_results(args.eval, args.eval_name or (str(args.file) if args.file else args.name))
-            if args.eval
-            else None
-        )
+        # zoo/evals records by variant: "" for --eval, "-<label>" for each --extra-eval
+        records: dict[str, dict[str, Any]] = {}
+        if args.eval:
+            records[""] = eval_row(args.eval, args.eval_name or (str(args.file) if args.file else args.name))
         for item in args.extra_eval:
             label, _, path = item.partition("=")
             if not path:
                 raise ValueError(f"--extra-eval expects LABEL=JSON, got {item!r}")
-            results = (results or {}) | {label: eval_results(Path(path))}
+            records[f"-{label}"] = eval_row(Path(path))
+        results = registry_results(records[""]) if "" in records else None
+        for variant, row in records.items():
+            if variant:
+                results = (results or {}) | {variant[1:]: registry_results(row)}
         if args.note:
             results = (results or {}) | {"note": args.note}
         if args.file is None:
@@ -154,10 +162,12 @@ def bundle_main(argv: Sequence[str] | None = None) -> int:
                 parser.error("without FILE, give --eval (the bundled file's new results) and no --budget")
             record_results(args.name, results)
             print(f"recorded new results of {args.name}")
-            return 0
-        entry = bundle_for_inference(args.name, args.file, results, parse_overrides(args.budget) or None)
+        else:
+            entry = bundle_for_inference(args.name, args.file, results, parse_overrides(args.budget) or None)
+            print(f"bundled {args.name}: {entry.bundled_path} (sha256 {entry.sha256})")
+        for variant, row in records.items():
+            print(f"recorded {write_eval_record(args.name, row, variant)}")
     except (RegistryError, ValueError, OSError, KeyError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    print(f"bundled {args.name}: {entry.bundled_path} (sha256 {entry.sha256})")
     return 0

@@ -47,11 +47,19 @@ import yaml
 from habi_zoo.algos import ALGORITHM_NAMES, algorithm_class, load_model
 from habi_zoo.algos.hyperparams import load_hyperparams
 from habi_zoo.common.checkpoint import CheckpointError, read_header, same_contents
-from habi_zoo.common.files import atomic_write_text
 from habi_zoo.data.tasks import get_task
 from habi_zoo.datagen.by_task import ensure_dataset
 from habi_zoo.evaluation import EVAL_VARIANTS, evaluate, evaluate_resumable, evaluation_row, registry_results
-from habi_zoo.registry import RegistryError, bundle, load_registry, resolve, sha256_file, zoo_folder
+from habi_zoo.registry import (
+    RegistryError,
+    bundle,
+    load_registry,
+    read_eval_record,
+    resolve,
+    sha256_file,
+    write_eval_record,
+    zoo_folder,
+)
 from habi_zoo.runs.bundling import bundle_for_inference
 from habi_zoo.runs.folders import drop_checkpoints, latest_checkpoint, run_dirs
 from habi_zoo.runs.train import TrainRequest, train
@@ -305,14 +313,11 @@ def _write_eval_records(
 ) -> None:
     """``zoo/evals/<name>.json`` for a newly bundled file, and its variant records measured again on it
     (their old numbers described the file it replaced)."""
-    evals = zoo_folder() / "evals"
-    evals.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(evals / f"{name}.json", json.dumps([row | {"name": name}], indent=2))
+    write_eval_record(name, row)
     for suffix, (overrides, deterministic) in EVAL_VARIANTS.items():
-        path = evals / f"{name}{suffix}.json"
-        if not path.is_file():
+        old = read_eval_record(name, suffix)
+        if old is None:
             continue
-        [old] = json.loads(path.read_text())
         if deterministic:
             variant = _evaluate(campaign, file, run, overrides, int(old["episodes"]))
         else:
@@ -320,7 +325,7 @@ def _write_eval_records(
             seed, n_envs = int(old.get("seed", 0)), int(old.get("n_envs", run.eval_envs))
             result = evaluate(model, run.task, int(old["episodes"]), n_envs, seed, deterministic=False, name=name)
             variant = evaluation_row(model, result, seed=seed, n_envs=n_envs, deterministic=False)
-        atomic_write_text(path, json.dumps([variant | {"name": name}], indent=2))
+        write_eval_record(name, variant, suffix)
         report(f"{name}{suffix}: {variant.get('normalized_score', float('nan')):.1f} (re-recorded)")
 
 
@@ -431,11 +436,7 @@ def _bundle_if_better(campaign: Campaign, run: CampaignRun, step: int, report: C
 
 def _bundled_row(name: str) -> dict[str, Any]:
     """The evaluation row recorded for the bundled file of ``name`` (zoo/evals), else its registry results."""
-    path = zoo_folder() / "evals" / f"{name}.json"
-    if path.is_file():
-        [row] = json.loads(path.read_text())
-        return dict(row)
-    return dict(load_registry()[name].results or {})
+    return read_eval_record(name) or dict(load_registry()[name].results or {})
 
 
 def bundle_latest(

@@ -46,11 +46,11 @@ maze2d-medium: *maze2d
 maze2d-large: *maze2d
 
 # Locomotion CPU profile: the paper's 3x256 nets, so that the teacher decides at the paper's cost
-# (the habit's speed-up is measured against it), and 15k steps (0.75% of the paper's 2M): 16-26
-# minutes a task here, two or three jobs at once. At this budget halfcheetah medium and medium-replay
-# learn (49.1, 45.0 over 100 episodes), the other seven teachers score 1-19; eta 0.1, eta 0 and
-# lr 1e-3 did no better in 10-episode checks on walker2d-medium (docs/results.md, section
-# locomotion), so eta stays the paper's.
+# (the habit's speed-up is measured against it), and 15k steps (0.75% of the paper's 2M). At this
+# budget halfcheetah medium and medium-replay learn (49.1, 45.0 over 100 episodes), the other seven
+# teachers score 1-19; eta 0.1, eta 0 and lr 1e-3 did no better in 10-episode checks on
+# walker2d-medium (docs/results.md, section locomotion), so eta stays the paper's. Longer budgets
+# come from campaigns/locomotion.yml, which trains on from the bundled files (hopper-medium: 75k, 65.5).
 halfcheetah-medium:
   grad_norm: 9.0
   cpu: &locomotion_cpu {n_timesteps: 15000}
@@ -67,8 +67,7 @@ kitchen-complete: {n_timesteps: 250000, eta: 0.005, grad_norm: 9.0}
 kitchen-partial: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0}
 kitchen-mixed: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0}
 # The project's scripted-demonstrator kitchen data: the D4RL kitchen settings; the CPU profile
-# keeps the paper's 3x256 nets (the state is 59-d) and runs 15k steps, about 25 minutes beside
-# another job.
+# keeps the paper's 3x256 nets (the state is 59-d) and runs 15k steps.
 kitchen-complete-scripted: {n_timesteps: 250000, eta: 0.005, grad_norm: 9.0, cpu: &kitchen_cpu {n_timesteps: 15000}}
 kitchen-partial-scripted: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0, cpu: *kitchen_cpu}
 kitchen-mixed-scripted: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0, cpu: *kitchen_cpu}

@@ -2,11 +2,9 @@
 # plus n_timesteps (gradient steps of planner, critic and inverse dynamics, trained together).
 # Values follow the published configs (configs/veteran/*: DiT d_model 256, 20 DDIM steps, planner
 # EMA 0.9999, AdamW 2e-4; inverse dynamics 10-step DDPM, temperature 0.5); the `cpu:` blocks
-# fit a 2-core CPU. Measured on an AMX Xeon, one torch thread (benchmarks/dv_speed.py,
-# docs/benchmarks.md): the paper-size models train at about 1.3 steps/s (2.3 with bf16 autocast),
-# d_model 128 with batch 64 at about 7 steps/s (about 3 on the AVX2 EPYC of
-# benchmarks/train_speed.py). A 0.9999 EMA needs ~10k steps to forget its start, so the CPU
-# profile averages over fewer steps.
+# fit a 2-core CPU: d_model 128 with batch 64 (training speeds in docs/benchmarks.md, from
+# benchmarks/dv_speed.py and benchmarks/train_speed.py). A 0.9999 EMA needs ~10k steps to forget
+# its start, so the CPU profile averages over fewer steps.
 # precision stays fp32 in every profile: bf16 pays only where bfloat16 matmuls are native (AMX),
 # and its learning parity has not been measured on such a machine yet (docs/benchmarks.md).
 

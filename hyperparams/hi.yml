@@ -6,8 +6,8 @@
 # 1 (antmaze) are kept for the critic; 5 prior samples per decision.
 # CPU profile: 20k steps, and beta's learning rate raised to 0.02 - at 3e-4 log beta moves only
 # about 6 in 20k steps, so the KL would not reach its target within the budget. DV-taught maze2d tasks
-# label a recorded random subset of 20,000 states with 20 teacher plans each: about 27 minutes
-# with the bundled dv-maze2d-umaze (10 DDIM steps), the recipe of the bundled hi-maze2d-umaze.
+# label a recorded random subset of 20,000 states with 20 teacher plans each (the bundled
+# dv-maze2d-umaze with 10 DDIM steps), the recipe of the bundled hi-maze2d-umaze.
 
 default:
   n_timesteps: 1000000
@@ -51,7 +51,7 @@ kitchen-complete: *dv_taught
 kitchen-partial: *dv_taught
 kitchen-mixed: *dv_taught
 # The scripted kitchen tasks: 10,000 labeled states, because a kitchen DV plan (59-d states,
-# 32 tokens) costs more than a maze2d one; about 20 minutes of labeling beside another job.
+# 32 tokens) costs more than a maze2d one.
 kitchen-complete-scripted: &dv_taught_kitchen
   teacher_algo: dv
   label_stored: 20

@@ -55,9 +55,14 @@ def remove_unconfigured_runs(log_folder: Path, algo: str, task: str) -> None:
             shutil.rmtree(run)
 
 
+def checkpoint_step(checkpoint: Path) -> int:
+    """The step ``k`` of a ``step_<k>.zip`` name."""
+    return int(checkpoint.stem.split("_")[1])
+
+
 def latest_checkpoint(run_dir: Path) -> Path | None:
     """The newest complete ``checkpoints/step_<k>.zip`` of a run (its training state beside it)."""
-    checkpoints = sorted((run_dir / "checkpoints").glob("step_*.zip"), key=lambda p: int(p.stem.split("_")[1]))
+    checkpoints = sorted((run_dir / "checkpoints").glob("step_*.zip"), key=checkpoint_step)
     complete = [p for p in checkpoints if p.with_suffix(STATE_SUFFIX).is_file()]
     return complete[-1] if complete else None
 
@@ -68,7 +73,7 @@ def drop_checkpoints(run_dir: Path, keep: Callable[[int], bool]) -> list[Path]:
     newest = latest_checkpoint(run_dir)
     dropped = []
     for path in sorted((run_dir / "checkpoints").glob("step_*.zip")):
-        if path != newest and not keep(int(path.stem.split("_")[1])):
+        if path != newest and not keep(checkpoint_step(path)):
             path.with_suffix(STATE_SUFFIX).unlink(missing_ok=True)  # first: a zip without it is incomplete
             path.unlink()
             dropped.append(path)

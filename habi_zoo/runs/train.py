@@ -17,6 +17,7 @@ from habi_zoo.algos.hyperparams import load_hyperparams, split_zoo_keys
 from habi_zoo.data.tasks import get_task
 from habi_zoo.runs.folders import (
     ResumableCheckpoint,
+    checkpoint_step,
     final_model,
     latest_checkpoint,
     load_resumable,
@@ -81,7 +82,7 @@ def train(request: TrainRequest) -> Path:
         )
     final = final_model(run_dir, request.algo, task.name)
     last = latest_checkpoint(run_dir)
-    if last is None or last.stem != f"step_{model.num_timesteps}":
+    if last is None or checkpoint_step(last) != model.num_timesteps:
         save_resumable(model, run_dir / "checkpoints")  # so `--resume -n MORE` continues from here
     model.save(final)
     print(f"saved {final} after {model.num_timesteps} gradient steps")

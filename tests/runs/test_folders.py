@@ -26,3 +26,11 @@ def test_drop_checkpoints_keeps_the_chosen_steps_and_the_newest_complete_one(tmp
     left = sorted(p.name for p in (tmp_path / "checkpoints").iterdir())
     assert left == [f"step_{k}{suffix}" for k in (20, 40, 50) for suffix in (STATE_SUFFIX, ".zip")]
     assert latest_checkpoint(tmp_path) == tmp_path / "checkpoints" / "step_50.zip"  # still where it resumes
+
+
+def test_latest_checkpoint_orders_steps_as_numbers_and_skips_incomplete_ones(tmp_path: Path) -> None:
+    for step in (9_000, 10_000):
+        _checkpoint(tmp_path, step)
+    _checkpoint(tmp_path, 12_000, complete=False)
+    assert latest_checkpoint(tmp_path) == tmp_path / "checkpoints" / "step_10000.zip"  # not step_9000 by name
+    assert latest_checkpoint(tmp_path / "empty") is None

@@ -522,6 +522,11 @@ class OfflineAlgorithm(BaseAlgorithm):
         self.num_timesteps, self._n_updates = int(extra["num_timesteps"]), int(extra["n_updates"])
         self._restore_training_tensors(tensors)
 
+    def resume_with(self, changes: dict[str, Any]) -> None:
+        """Change the :attr:`AlgoConfig.resume_settable` hyperparameters of this model, resumed
+        mid-run; anything else, or a change its training so far does not agree with, is refused."""
+        self.config = self.config.resumed_with(changes)
+
     def _training_tensors(self) -> dict[str, torch.Tensor]:
         """Tensors, other than weights, that an algorithm's training goes on from (default: none)."""
         return {}

@@ -45,7 +45,13 @@ def build_parser() -> argparse.ArgumentParser:
         "of hi.yml's teacher algorithm, else that teacher's registry checkpoint)",
     )
     parser.add_argument("-n", "--n-timesteps", type=int, help="gradient steps (default: from the YAML profile)")
-    parser.add_argument("--hp", nargs="*", default=[], metavar="KEY=VALUE", help="hyperparameter overrides")
+    parser.add_argument(
+        "--hp",
+        nargs="*",
+        default=[],
+        metavar="KEY=VALUE",
+        help="hyperparameter overrides; with --resume only the budget keys a run may change (HI: visit_rounds)",
+    )
     parser.add_argument("--profile", choices=["cpu", "paper"], default="cpu")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--device", default="auto")

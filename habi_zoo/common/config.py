@@ -17,6 +17,8 @@ class AlgoConfig:
     algorithm: ClassVar[str] = ""
     legacy_precision_keys: ClassVar[tuple[str, ...]] = ()
     """Boolean keys of older releases that meant ``precision: bf16`` (read, never written)."""
+    resume_settable: ClassVar[tuple[str, ...]] = ()
+    """Budget keys a resumed run may change (``habi-zoo train --resume --hp``); it keeps every other."""
 
     precision: str = "fp32"
     """fp32 | bf16: bfloat16 autocast for training forward and backward passes, with float32
@@ -61,6 +63,20 @@ class AlgoConfig:
                     f"disagree; {key!r} is the old name of precision, give only precision"
                 )
         return upgraded
+
+    def resumed_with(self, changes: dict[str, Any]) -> Self:
+        """This config with ``changes`` to its :attr:`resume_settable` keys, validated; any other key
+        is refused, because a resumed run must go on as it began."""
+        refused = sorted(set(changes) - set(self.resume_settable))
+        if refused:
+            settable = ", ".join(self.resume_settable) or "none"
+            raise ValueError(
+                f"a resumed {self.algorithm} run keeps its hyperparameters; it cannot change {', '.join(refused)} "
+                f"(settable on resume: {settable}); a new run can"
+            )
+        config = dataclasses.replace(self, **changes)
+        config.validate()
+        return config
 
     def validate(self) -> None:
         """Raise ValueError for values out of range; subclasses extend it."""

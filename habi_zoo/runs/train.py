@@ -63,6 +63,8 @@ def train(request: TrainRequest) -> Path:
         raise ValueError(f"--teacher, --label-workers and --address are for HI; {request.algo} has no teacher")
     run_dir, config, trained = (_resumed_run if request.resume else _new_run)(request, cls, task.name)
     model = _model_for(request, cls, task.name, run_dir, config, trained)
+    if request.resume:
+        _record_resumed_config(run_dir, config, request)
     remaining = int(config["n_timesteps"]) - model.num_timesteps
     segment = len(list(run_dir.glob("progress*.csv")))
     if segment and (run_dir / "progress.csv").exists():  # keep the log of the interrupted segment
@@ -103,11 +105,19 @@ def _resumed_run(
         raise FileNotFoundError(f"--resume: no run of {request.algo} on {task} under {request.log_folder}")
     run_dir = runs[-1]
     config = yaml.safe_load((run_dir / "config.yaml").read_text())
-    if request.n_timesteps and request.n_timesteps != config["n_timesteps"]:  # extend (or cut) the budget
+    if request.n_timesteps:  # extend (or cut) the budget
         config["n_timesteps"] = int(request.n_timesteps)
+    if request.hyperparameters:  # only the config's resume_settable keys; refused before anything is written
+        cls.config_class.from_kwargs(config["hyperparameters"]).resumed_with(request.hyperparameters)
+        config["hyperparameters"] = {**config["hyperparameters"], **request.hyperparameters}
+    return run_dir, config, None
+
+
+def _record_resumed_config(run_dir: Path, config: dict[str, Any], request: TrainRequest) -> None:
+    """The resumed run's new budget or settable hyperparameters, and the command that changed them."""
+    if config != yaml.safe_load((run_dir / "config.yaml").read_text()):
         (run_dir / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
         _record_command(run_dir, request, "a")
-    return run_dir, config, None
 
 
 def _new_run(
@@ -161,6 +171,8 @@ def _model_for(
         print(f"continuing {config['trained_agent']['checkpoint']} from step {model.num_timesteps} in {run_dir}")
     else:
         return _untrained(cls, task, config["seed"], config["device"], config["hyperparameters"], config["teacher"])
+    if request.resume and request.hyperparameters:
+        model.resume_with(request.hyperparameters)
     if cls.learns_from_teacher:
         model.set_teacher(config["teacher"])  # type: ignore[attr-defined]
     return model

@@ -154,6 +154,12 @@ def test_killed_run_resumes_from_its_last_checkpoint(umaze_small: str, tmp_path:
     assert extended.returncode == 0, extended.stderr
     assert "from step 1500" in extended.stdout
     assert DQL.load(tmp_path / "logs" / "dql" / "maze2d-umaze_1" / "dql-maze2d-umaze.zip").num_timesteps == 1600
+    # a resumed run keeps its hyperparameters: a change is refused, and the run's config is left as it was
+    config = (checkpoints.parent / "config.yaml").read_text()
+    changed = run(tmp_path, "train", "--algo", "dql", "--env", "maze2d-umaze", "--resume", "--hp", "eta=2")
+    assert changed.returncode == 2 and "cannot change eta (settable on resume: none)" in changed.stderr
+    assert "Traceback" not in changed.stderr
+    assert (checkpoints.parent / "config.yaml").read_text() == config
 
 
 def test_trained_agent_starts_a_new_run_from_the_checkpoints_weights(umaze_small: str, tmp_path: Path) -> None:

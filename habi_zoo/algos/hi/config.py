@@ -13,6 +13,7 @@ BATCH_PRECISIONS = ("float32", "bfloat16")
 @dataclass
 class HIConfig(AlgoConfig):
     algorithm: ClassVar[str] = "HI"
+    resume_settable: ClassVar[tuple[str, ...]] = ("visit_rounds",)
 
     latent_dim: int = 256
     hidden_size: int = 256

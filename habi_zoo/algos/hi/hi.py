@@ -275,6 +275,20 @@ class HI(OfflineAlgorithm):
         self._train = None
         return self.visits
 
+    def resume_with(self, changes: dict[str, Any]) -> None:
+        """As the base; a new ``visit_rounds`` must agree with the rounds played so far, so that the
+        run goes on exactly as one given it from the start (round r plays before step r * visit_every + 1)."""
+        config = self.config.resumed_with(changes)
+        played = self.visits.rounds if self.visits is not None else 0
+        slots = (self.num_timesteps - 1) // config.visit_every if self.num_timesteps else 0
+        if min(config.visit_rounds, slots) != played:
+            raise ValueError(
+                f"visit_rounds={config.visit_rounds} cannot apply from step {self.num_timesteps}: a run given it "
+                f"from the start would have played {min(config.visit_rounds, slots)} rounds by now, this one played "
+                f"{played}. Start a new run with it: its first steps replay this one's"
+            )
+        self.config = config
+
     def train_step(self) -> dict[str, float]:
         if self.visit_due():
             self.visit()

@@ -101,6 +101,45 @@ def test_a_resumed_habit_keeps_its_visits_and_trains_as_if_never_stopped(umaze_t
         torch.testing.assert_close(resumed.policy.state_dict()[name], weight, rtol=0, atol=0, msg=name)
 
 
+def test_a_resumed_habit_given_more_rounds_trains_as_if_it_had_them_from_the_start(
+    umaze_teacher: DQL, tmp_path: Path
+) -> None:
+    straight = HI("MlpPolicy", "maze2d-umaze", teacher=umaze_teacher, seed=0, label_cache=None, **VISITING)
+    straight.learn(10, log_interval=0)
+
+    fewer = HI(
+        "MlpPolicy", "maze2d-umaze", teacher=umaze_teacher, seed=0, label_cache=None, **{**VISITING, "visit_rounds": 1}
+    )
+    fewer.learn(6, log_interval=0)  # round 1 played before step 5
+    resumed = load_resumable(HI, save_resumable(fewer, tmp_path), "maze2d-umaze", "cpu")
+    resumed.set_teacher(umaze_teacher)
+    resumed.label_cache = None
+    resumed.resume_with({"visit_rounds": 2})
+    resumed.learn(4, log_interval=0, reset_num_timesteps=False)
+    assert resumed.visits is not None and resumed.visits.rounds == 2
+    for name, weight in straight.policy.state_dict().items():
+        torch.testing.assert_close(resumed.policy.state_dict()[name], weight, rtol=0, atol=0, msg=name)
+
+
+def test_a_resumed_habit_refuses_rounds_its_past_disagrees_with_and_other_hyperparameters(
+    umaze_teacher: DQL,
+) -> None:
+    habit = HI(
+        "MlpPolicy", "maze2d-umaze", teacher=umaze_teacher, seed=0, label_cache=None, **{**VISITING, "visit_rounds": 1}
+    )
+    habit.learn(10, log_interval=0)  # played round 1; a 2-round run would have played round 2 before step 9
+    with pytest.raises(ValueError, match="would have played 2 rounds by now, this one played 1"):
+        habit.resume_with({"visit_rounds": 2})
+    with pytest.raises(ValueError, match="would have played 0 rounds"):
+        habit.resume_with({"visit_rounds": 0})
+    with pytest.raises(ValueError, match=r"cannot change latent_dim \(settable on resume: visit_rounds\)"):
+        habit.resume_with({"latent_dim": 8})
+    with pytest.raises(ValueError, match="visit_rounds must be >= 0"):
+        habit.resume_with({"visit_rounds": -1})
+    assert habit.config.visit_rounds == 1  # nothing refused was applied
+    habit.resume_with({"visit_rounds": 1})
+
+
 def test_visit_rounds_need_a_task_to_play_in(umaze_teacher: DQL) -> None:
     habit = HI("MlpPolicy", "maze2d-umaze", teacher=umaze_teacher, seed=0, label_cache=None, **VISITING)
     habit.task_name = None

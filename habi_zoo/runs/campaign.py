@@ -112,6 +112,10 @@ class CampaignRun:
     def name(self) -> str:
         return f"{self.algo}-{self.task}"
 
+    def on_curve(self, step: int) -> bool:
+        """Whether ``step`` is one of the curve's steps (a multiple of eval_every, or the cap)."""
+        return step % self.eval_every == 0 or step == self.step_cap
+
     def milestones(self, after: int) -> list[int]:
         """The curve's steps still to reach after step ``after``: multiples of eval_every, and the cap."""
         points = [*range(self.eval_every, self.step_cap, self.eval_every), self.step_cap]
@@ -367,7 +371,9 @@ def advance(campaign: Campaign, run: CampaignRun, report: Callable[[str], None] 
     dataset_id = ensure_dataset(run.task, progress=False)
     report(f"{run.name}: step {step}, data {dataset_id}")
     while True:
-        if step > 0:
+        # the start (the curve's first point, before any training) and the curve's steps; not a
+        # resume point a killed segment left between them
+        if step > 0 and (run.on_curve(step) or not read_curve(curve_path(campaign, run))):
             _record_point(campaign, run, step, seconds, report)
         points = [p for p in read_curve(curve_path(campaign, run)) if p["step"] <= step]
         reason = stop_reason(run, points, step)

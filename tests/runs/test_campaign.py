@@ -73,11 +73,13 @@ def test_a_killed_campaign_restarts_where_it_stopped_and_bundles_a_better_checkp
     stale = {"name": "dql-maze2d-umaze", "episodes": 2, "seed": 0, "n_envs": 2, "normalized_score": -999.0}
     (evals / "dql-maze2d-umaze-n1.json").write_text(json.dumps([stale]))  # the old file's one-candidate record
     spec = _spec(tmp_path, save_every=10)
-    curves = tmp_path / "zoo" / "curves" / "dql-maze2d-umaze.csv"
     first = _campaign(tmp_path, spec)
     deadline = time.time() + 600
-    while (not curves.is_file() or len(curves.read_text().splitlines()) < 3) and time.time() < deadline:
-        time.sleep(0.2)  # the bundled start and the first trained point are on the curve
+    resume_point = (
+        tmp_path / "logs" / "dql" / "maze2d-umaze_1" / "checkpoints" / f"step_{BUNDLED_STEPS + 30}.state.safetensors"
+    )
+    while not resume_point.is_file() and time.time() < deadline:
+        time.sleep(0.02)  # the bundled start and the first trained point are on the curve, and a resume point beyond
     first.send_signal(signal.SIGKILL)
     first.wait(timeout=30)
     assert _curve(tmp_path, spec)[:2] == [(BUNDLED_STEPS, "default"), (BUNDLED_STEPS + 20, "default")]
@@ -87,7 +89,7 @@ def test_a_killed_campaign_restarts_where_it_stopped_and_bundles_a_better_checkp
     assert second.returncode == 0, out
     assert "resuming" in out and "continuing the bundled checkpoint" not in out  # from the run folder
     steps = [BUNDLED_STEPS + k for k in (0, 20, 40, 60)]
-    assert _curve(tmp_path, spec) == [(s, "default") for s in steps]  # each point once
+    assert _curve(tmp_path, spec) == [(s, "default") for s in steps]  # each point once, none at the resume point
     run = tmp_path / "logs" / "dql" / "maze2d-umaze_1"
     assert DQL.load(run / "dql-maze2d-umaze.zip").num_timesteps == BUNDLED_STEPS + 60
     kept = sorted(p.name for p in (run / "checkpoints").glob("*.zip"))
@@ -265,6 +267,8 @@ def test_stop_rules_and_the_bundle_margin() -> None:
     later = CampaignRun("dql", "hopper-medium", step_cap=100, target=80.0, eval_every=10, min_steps=50)
     assert stop_reason(later, curve(60, 10, 20, 30), 40) is None  # min_steps not done yet
     assert run.milestones(0) == list(range(10, 101, 10)) and run.milestones(95) == [100]
+    capped = dataclasses.replace(run, step_cap=95)
+    assert [k for k in (10, 15, 90, 92, 95) if capped.on_curve(k)] == [10, 90, 95]  # not the resume points
     # 2 standard errors of the difference: 55 +- 2 against 50 +- 1 is 5 > 2 * 2.24
     assert beats({"normalized_score": 55, "normalized_score_se": 2}, {"normalized_score": 50, "normalized_score_se": 1})
     assert not beats(

@@ -34,8 +34,10 @@ maze2d-umaze: &dv_taught
 # maze2d-medium adds 3 rounds of the teacher's labels on 5 habit episodes (visit_rounds, not in the
 # paper; 9,000 more DV labels): the dataset's planner picked a new goal on arrival, so without them
 # the habit of the 40k-step DV never learns to stop at the goal (46.0 against its teacher's 111.4;
-# with them 107.0, docs/results.md). Not measured on umaze and large yet.
-maze2d-medium:
+# with them 107.0, docs/results.md). maze2d-large takes the same rounds, chosen because its data
+# show even fewer states at rest near their goal (benchmarks/maze2d_arrivals.py), not measured
+# there yet; umaze's habit keeps up without them (95.9 against 100.9).
+maze2d-medium: &dv_taught_visiting
   teacher_algo: dv
   label_stored: 20
   cpu:
@@ -46,7 +48,7 @@ maze2d-medium:
     visit_rounds: 3
     visit_every: 5000
     visit_episodes: 5
-maze2d-large: *dv_taught
+maze2d-large: *dv_taught_visiting
 kitchen-complete: *dv_taught
 kitchen-partial: *dv_taught
 kitchen-mixed: *dv_taught

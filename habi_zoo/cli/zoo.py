@@ -142,19 +142,20 @@ def bundle_main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     try:
-        # zoo/evals records by variant: "" for --eval, "-<label>" for each --extra-eval
-        records: dict[str, dict[str, Any]] = {}
-        if args.eval:
-            records[""] = eval_row(args.eval, args.eval_name or (str(args.file) if args.file else args.name))
+        main = (
+            eval_row(args.eval, args.eval_name or (str(args.file) if args.file else args.name)) if args.eval else None
+        )
+        extra: dict[str, dict[str, Any]] = {}
         for item in args.extra_eval:
             label, _, path = item.partition("=")
             if not path:
                 raise ValueError(f"--extra-eval expects LABEL=JSON, got {item!r}")
-            records[f"-{label}"] = eval_row(Path(path))
-        results = registry_results(records[""]) if "" in records else None
-        for variant, row in records.items():
-            if variant:
-                results = (results or {}) | {variant[1:]: registry_results(row)}
+            extra[label] = eval_row(Path(path))
+        results = registry_results(main) if main is not None else None
+        if extra:
+            results = (results or {}) | {label: registry_results(row) for label, row in extra.items()}
+        # zoo/evals/<name>.json for --eval, <name>-<label>.json for each --extra-eval
+        records = ({"": main} if main is not None else {}) | {f"-{label}": row for label, row in extra.items()}
         if args.note:
             results = (results or {}) | {"note": args.note}
         if args.file is None:

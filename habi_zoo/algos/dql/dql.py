@@ -189,6 +189,22 @@ class DQL(OfflineAlgorithm):
             actions, values = self._candidates(normalized, n, SharedStream(self._generator, normalized.shape[0]))
         return self.unscale_action(actions.cpu().numpy()), values.cpu().numpy()
 
+    def action_values(self, obs_batch: np.ndarray, actions: np.ndarray) -> np.ndarray:
+        """The target critic's min(Q1', Q2') of given actions: flat observations (B, obs_dim) and
+        actions (B, n, act_dim), both in their units -> values (B, n), as :meth:`propose` scores
+        its own candidates (e.g. to rank another policy's candidates, as the Habi release does)."""
+        acts = np.asarray(actions, dtype=np.float32)
+        if acts.ndim != 3 or acts.shape[0] != len(obs_batch) or acts.shape[2] != self.act_dim:
+            raise ValueError(
+                f"action_values() expects actions of shape ({len(obs_batch)}, n, {self.act_dim}), got {acts.shape}"
+            )
+        batch, n = acts.shape[:2]
+        with torch.inference_mode():
+            obs = self._teacher_batch(obs_batch).repeat_interleave(n, dim=0)
+            scaled = torch.from_numpy(self.scale_action(acts.reshape(batch * n, -1))).to(obs)
+            values = self.policy.critic_target.q_min(obs, scaled)
+        return values.reshape(batch, n).cpu().numpy()
+
 
 def _shape_rewards(rewards: np.ndarray, mode: str) -> np.ndarray:
     if mode == "cql_antmaze":

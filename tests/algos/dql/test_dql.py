@@ -143,6 +143,18 @@ def test_propose_is_the_teacher_interface() -> None:
         model.propose(np.zeros((6, 4)), 7)
 
 
+def test_action_values_score_given_actions_as_propose_scores_its_own() -> None:
+    model = DQL("MlpPolicy", dict_dataset(), seed=0, **TINY)
+    model.learn(3)  # critic and target critic apart from their initialization
+    obs = np.random.default_rng(0).normal(size=(6, 5)).astype(np.float32)
+    actions, values = model.propose(obs, 7)
+    np.testing.assert_allclose(model.action_values(obs, actions), values, rtol=1e-5, atol=1e-5)
+    reversed_order = model.action_values(obs, actions[:, ::-1])
+    np.testing.assert_allclose(reversed_order, values[:, ::-1], rtol=1e-5, atol=1e-5)
+    with pytest.raises(ValueError, match=r"shape \(6, n, 2\)"):
+        model.action_values(obs, actions[..., :1])
+
+
 def test_construction_errors(tmp_path: Path) -> None:
     with pytest.raises(ValueError, match=r"unknown DQL hyperparameter 'etta'. Did you mean: eta"):
         DQL("MlpPolicy", dict_dataset(), etta=1.0)

@@ -6,6 +6,7 @@ ops per tensor; its updates equal the per-tensor loop's to float32 rounding.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 
 import torch
@@ -19,3 +20,17 @@ def adam(params: Iterable[torch.nn.Parameter], lr: float, weight_decay: float = 
 def adamw(params: Iterable[torch.nn.Parameter], lr: float, weight_decay: float) -> torch.optim.AdamW:
     """AdamW (decoupled weight decay), fused."""
     return torch.optim.AdamW(params, lr=lr, weight_decay=weight_decay, fused=True)
+
+
+def cosine_learning_rate(base: float, step: int, horizon: int | None) -> float:
+    """The learning rate of step ``step`` (0-based) under cosine annealing from ``base`` to 0 over
+    ``horizon`` steps, 0 after them; ``base`` throughout when ``horizon`` is None."""
+    if horizon is None:
+        return base
+    return 0.5 * base * (1.0 + math.cos(math.pi * min(step, horizon) / horizon))
+
+
+def set_learning_rate(optimizer: torch.optim.Optimizer, lr: float) -> None:
+    """Set every parameter group of ``optimizer`` to ``lr``."""
+    for group in optimizer.param_groups:
+        group["lr"] = lr

@@ -19,6 +19,9 @@ class HIConfig(AlgoConfig):
     hidden_size: int = 256
     """Width of prior, posterior, decoder and critic layers."""
     learning_rate: float = 3e-4
+    lr_decay_steps: int | None = None
+    """Cosine-anneal the habit's and its critic's learning rates to 0 over this many gradient steps
+    (the Habi release anneals over its 1M steps); None keeps them constant."""
     batch_size: int = 256
     sigma_min: float = 0.01
     """sigma = softplus(raw) + sigma_min."""
@@ -71,6 +74,8 @@ class HIConfig(AlgoConfig):
             )
         if self.max_states is not None and self.max_states < 1:
             raise ValueError(f"max_states must be >= 1 or None, got {self.max_states}")
+        if self.lr_decay_steps is not None and self.lr_decay_steps < 1:
+            raise ValueError(f"lr_decay_steps must be >= 1 or None, got {self.lr_decay_steps}")
         if self.visit_rounds < 0:
             raise ValueError(f"visit_rounds must be >= 0, got {self.visit_rounds}")
         if self.fixed_beta is not None and self.fixed_beta < 0:

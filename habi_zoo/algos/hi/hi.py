@@ -40,7 +40,7 @@ from habi_zoo.algos.hi.policies import HIPolicy
 from habi_zoo.algos.hi.sharded_labeling import label_on_ray
 from habi_zoo.algos.hi.visits import Visits, visited_states
 from habi_zoo.common.noise import NoiseSource, NoiseStreams
-from habi_zoo.common.optim import adam
+from habi_zoo.common.optim import adam, cosine_learning_rate, set_learning_rate
 from habi_zoo.envs.make_env import make_env
 
 
@@ -313,6 +313,8 @@ class HI(OfflineAlgorithm):
         )
         beta = torch.tensor(cfg.fixed_beta) if cfg.fixed_beta is not None else nets.log_beta.exp().detach()
         loss = recon + beta * kl
+        if cfg.lr_decay_steps is not None:
+            self._anneal_learning_rates()
         self.optimizer.zero_grad(set_to_none=True)
         loss.backward()
         self.optimizer.step()
@@ -340,6 +342,14 @@ class HI(OfflineAlgorithm):
             self.critic_optimizer.step()
             metrics["critic"] = critic_loss.item()
         return metrics
+
+    def _anneal_learning_rates(self) -> None:
+        """The habit's and its critic's learning rates for step ``num_timesteps`` (``lr_decay_steps``)."""
+        cfg, step = self.config, self.num_timesteps
+        set_learning_rate(self.optimizer, cosine_learning_rate(cfg.learning_rate, step, cfg.lr_decay_steps))
+        set_learning_rate(
+            self.critic_optimizer, cosine_learning_rate(cfg.critic_learning_rate, step, cfg.lr_decay_steps)
+        )
 
     # ---- inference --------------------------------------------------------------------------
 

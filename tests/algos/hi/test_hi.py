@@ -1,5 +1,6 @@
 import csv
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +14,7 @@ from habi_zoo.algos.hi.inference import HabitKernel, reference_decide
 from habi_zoo.algos.hi.onnx_kernel import DYNAMIC_BINDINGS, STATIC_MAX_BATCH, OnnxHabit, export_form
 from habi_zoo.envs import make_env
 from habi_zoo.registry import RegistryError
+from habi_zoo.runs.folders import load_resumable, save_resumable
 from tests.algos.dql.helpers import PEAK, bandit_dataset, dict_dataset
 from tests.algos.dv.test_dv import TINY_DV
 
@@ -253,6 +255,39 @@ def test_ablation_options_and_errors(tmp_path: Path) -> None:
         HI("MlpPolicy", bandit_dataset(50), teacher=42)
     with pytest.raises(RuntimeError, match="needs a teacher"):
         HI("MlpPolicy", bandit_dataset(50), **TINY_HI).learn(1)
+
+
+def test_lr_decay_anneals_both_learning_rates_and_resumes_exactly(tmp_path: Path) -> None:
+    def habit() -> HI:
+        return HI(
+            "MlpPolicy",
+            bandit_dataset(200),
+            teacher=CountingTeacher(),
+            seed=0,
+            label_cache=None,
+            **TINY_HI,
+            lr_decay_steps=8,
+        )
+
+    straight = habit().learn(6, log_interval=0)
+    last = 5  # the step whose rate the optimizers hold
+    factor = 0.5 * (1 + math.cos(math.pi * last / 8))
+    assert straight.optimizer.param_groups[0]["lr"] == pytest.approx(3e-4 * factor)
+    assert straight.critic_optimizer.param_groups[0]["lr"] == pytest.approx(3e-4 * factor)
+    assert straight.beta_optimizer.param_groups[0]["lr"] == pytest.approx(3e-4)  # the KL weight's own pace
+    constant = HI("MlpPolicy", bandit_dataset(200), teacher=CountingTeacher(), seed=0, label_cache=None, **TINY_HI)
+    constant.learn(6, log_interval=0)
+    assert not torch.equal(constant.policy.decoder[0].weight, straight.policy.decoder[0].weight)
+
+    first = habit().learn(3, log_interval=0)
+    resumed = load_resumable(HI, save_resumable(first, tmp_path), bandit_dataset(200), "cpu")
+    resumed.set_teacher(CountingTeacher())
+    resumed.label_cache = None
+    resumed.learn(3, log_interval=0, reset_num_timesteps=False)
+    for name, weight in straight.policy.state_dict().items():
+        torch.testing.assert_close(resumed.policy.state_dict()[name], weight, rtol=0, atol=0, msg=name)
+    with pytest.raises(ValueError, match="lr_decay_steps must be >= 1"):
+        HI("MlpPolicy", bandit_dataset(50), teacher=CountingTeacher(), lr_decay_steps=0)
 
 
 def test_golden_hi_checkpoint_keeps_predicting_the_same_actions() -> None:

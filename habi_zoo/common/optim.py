@@ -1,4 +1,4 @@
-"""The optimizers of habi-zoo's algorithms, built with PyTorch's fused kernels.
+"""The optimizers of habi-zoo's algorithms, built with PyTorch's fused kernels, and their learning-rate schedule.
 
 A fused Adam step updates every parameter of a network in one kernel, instead of a dozen small
 ops per tensor; its updates equal the per-tensor loop's to float32 rounding.

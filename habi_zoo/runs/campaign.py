@@ -22,7 +22,7 @@ at any time:
   a new teacher's habit is trained, evaluated and bundled beside it.
 
 A run's outcome is written last, to ``<log folder>/outcomes/<algo>-<task>.json``: a finished run
-is not trained again.
+is not trained again, nor one whose committed curve shows it ended on another machine.
 """
 
 from __future__ import annotations
@@ -368,6 +368,11 @@ def advance(campaign: Campaign, run: CampaignRun, report: Callable[[str], None] 
         finished: dict[str, Any] = json.loads(outcome_path(campaign, run).read_text())
         return finished
     step, seconds = _current_step(campaign, run), 0.0
+    elsewhere = _ended_elsewhere(campaign, run, step)
+    if elsewhere is not None:
+        report(f"{run.name}: {elsewhere['reason']}: not trained or evaluated again")
+        _write_outcome(campaign, run, elsewhere)
+        return elsewhere
     dataset_id = ensure_dataset(run.task, progress=False)
     report(f"{run.name}: step {step}, data {dataset_id}")
     while True:
@@ -387,15 +392,37 @@ def advance(campaign: Campaign, run: CampaignRun, report: Callable[[str], None] 
         step = _current_step(campaign, run)
     report(f"{run.name}: stops at step {step}: {reason}")
     outcome = _finish(campaign, run, step, reason, report)
-    path = outcome_path(campaign, run)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(outcome, indent=2))
+    _write_outcome(campaign, run, outcome)
     return outcome
 
 
 def outcome_path(campaign: Campaign, run: CampaignRun) -> Path:
     """Written last, when a run has stopped and its bundling is decided: the run is then done."""
     return campaign.log_folder / "outcomes" / f"{run.name}.json"
+
+
+def _write_outcome(campaign: Campaign, run: CampaignRun, outcome: dict[str, Any]) -> None:
+    path = outcome_path(campaign, run)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(outcome, indent=2))
+
+
+def _ended_elsewhere(campaign: Campaign, run: CampaignRun, step: int) -> dict[str, Any] | None:
+    """The outcome of a run that the committed curve shows ended on another machine: no trace of it
+    in this log folder (no run folder, no final candidate), and the stop rules holding at the curve's
+    last point, at or beyond ``step`` (the bundled checkpoint's). Its final weights and bundling
+    decision stayed with the machine that trained it (whatever it bundled is in the registry), so
+    training on from the bundled file, or finishing it again, would repeat that work."""
+    traces = (campaign.log_folder / "candidates").glob(f"{run.name}-step*.zip")
+    if run_dirs(campaign.log_folder, run.algo, run.task) or next(traces, None) is not None:
+        return None
+    points = read_curve(curve_path(campaign, run))
+    last = max((p["step"] for p in points), default=0)
+    reason = stop_reason(run, points, last) if points and last >= step else None
+    if reason is None:
+        return None
+    reason = f"ended on another machine at step {last} ({reason}); this one holds step {step}"
+    return {"run": asdict(run), "step": last, "reason": reason, "bundled": False, "ended_elsewhere": True}
 
 
 def beats(candidate: dict[str, Any], incumbent: dict[str, Any] | None, margin_se: float = BUNDLE_MARGIN_SE) -> bool:
@@ -540,9 +567,12 @@ def run_status(campaign: Campaign, run: CampaignRun) -> dict[str, Any]:
     steps = _current_step(campaign, run)
     train_seconds = sum(float(p.get("train_seconds") or 0.0) for p in points)
     reason = stop_reason(run, [p for p in points if p["step"] <= steps], steps) if curve else None
+    if outcome is None:
+        outcome = _ended_elsewhere(campaign, run, steps)
+        steps = outcome["step"] if outcome is not None else steps
     if outcome is not None:
         state = f"done: {outcome['reason']}" + (" (bundled)" if outcome.get("bundled") else "")
-    elif reason is not None:  # e.g. a curve committed from another machine: the next run only finishes it
+    elif reason is not None:  # stopped here, killed before its outcome: the next run only finishes it
         state = f"to finish (its final evaluation): {reason}"
     else:
         state = "running" if runs else "not started"

@@ -204,6 +204,43 @@ def test_a_run_killed_after_bundling_its_teacher_restarts_at_its_habit_without_e
     assert load_registry(registry)["dql-maze2d-umaze"].sha256 == bundled
 
 
+def test_a_run_its_committed_curve_shows_ended_elsewhere_is_not_trained_or_finished_again(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from habi_zoo.runs import campaign as campaigns
+
+    registry = _registry(tmp_path, monkeypatch, bundled_score=-1000.0)  # a new final evaluation would bundle
+    before = registry.read_text()
+
+    def no_dataset(task: str, progress: bool = False) -> str:
+        raise AssertionError(f"the run needed its dataset ({task}): it was about to train or evaluate")
+
+    monkeypatch.setattr(campaigns, "ensure_dataset", no_dataset)
+    for cap, last, state in (
+        (BUNDLED_STEPS + 40, BUNDLED_STEPS + 40, "step cap"),
+        (BUNDLED_STEPS, BUNDLED_STEPS, "cap"),
+    ):
+        folder = tmp_path / f"cap{cap}"
+        folder.mkdir()
+        campaign = load_campaign(_spec(folder, step_cap=cap), curves_dir=folder / "zoo" / "curves")
+        [run] = campaign.runs
+        for step in range(BUNDLED_STEPS, last + 1, 20):  # the curve another machine trained and committed
+            point = {"step": step, "rule": "default", "episodes": 2, "normalized_score": 1.0}
+            campaigns.append_point(campaigns.curve_path(campaign, run), point)
+        status = campaigns.run_status(campaign, run)
+        assert (
+            status["state"].startswith(f"done: ended on another machine at step {last} (") and state in status["state"]
+        )
+        assert status["steps"] == last
+        reports: list[str] = []
+        outcome = campaigns.advance(campaign, run, reports.append)
+        assert outcome["ended_elsewhere"] and outcome["step"] == last and not outcome["bundled"], reports
+        assert campaigns.outcome_path(campaign, run).is_file()
+        assert not (campaign.log_folder / "dql").exists() and not (campaign.log_folder / "evals").exists()
+        assert len(read_curve(campaigns.curve_path(campaign, run))) == (last - BUNDLED_STEPS) // 20 + 1
+    assert registry.read_text() == before
+
+
 def test_habit_trains_from_the_bundled_teacher_and_bundles_a_better_habit(
     umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -323,9 +360,12 @@ def test_plot_draws_one_curve_per_run_with_points(tmp_path: Path) -> None:
     table = format_status([status, run_status(campaign, campaign.runs[1])])
     assert "| 11.0 (default) | 12.5 |" in table and "| 2.0 |" in table
     assert status["state"] == "not started"
-    # the curve (committed from another machine) says the run is done: its next run only finishes it
+    # the curve, committed from another machine, says the run ended there: nothing is left to do here
     met = run_status(campaign, dataclasses.replace(with_points, target=10.0))
-    assert met["state"] == "to finish (its final evaluation): target 10 reached (10.0 at step 20000)"
+    assert met["state"] == (
+        "done: ended on another machine at step 20040 (target 10 reached (11.0 at step 20040)); "
+        "this one holds step 20000"
+    )
 
 
 def test_a_failing_run_is_reported_and_the_others_go_on(empty_root: Path, tmp_path: Path) -> None:

@@ -201,7 +201,16 @@ def read_curve(path: Path) -> list[dict[str, Any]]:
 
 def append_point(path: Path, point: dict[str, Any]) -> None:
     """Add one point, rewriting the file atomically so a kill never leaves half a line."""
-    rows = [*read_curve(path), point]
+    write_curve(path, [*read_curve(path), point])
+
+
+def superseded_path(path: Path) -> Path:
+    """Where a curve's points measured on weights that are gone are kept (``<name>.superseded.csv``)."""
+    return path.with_suffix(".superseded.csv")
+
+
+def write_curve(path: Path, rows: Sequence[dict[str, Any]]) -> None:
+    """The curve file holding exactly ``rows``, written atomically."""
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(".csv.tmp")
     with tmp.open("w", newline="") as f:
@@ -373,6 +382,7 @@ def advance(campaign: Campaign, run: CampaignRun, report: Callable[[str], None] 
         report(f"{run.name}: {elsewhere['reason']}: not trained or evaluated again")
         _write_outcome(campaign, run, elsewhere)
         return elsewhere
+    _supersede_lost_points(campaign, run, step, report)
     dataset_id = ensure_dataset(run.task, progress=False)
     report(f"{run.name}: step {step}, data {dataset_id}")
     while True:
@@ -405,6 +415,27 @@ def _write_outcome(campaign: Campaign, run: CampaignRun, outcome: dict[str, Any]
     path = outcome_path(campaign, run)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(outcome, indent=2))
+
+
+def _supersede_lost_points(campaign: Campaign, run: CampaignRun, step: int, report: Callable[[str], None]) -> None:
+    """With no run folder here, the curve's points past ``step`` (the bundled checkpoint's) were
+    measured on weights another machine kept: the run trains those steps again from the bundled
+    file, so they move to :func:`superseded_path` and the curve holds one line of weights."""
+    if run_dirs(campaign.log_folder, run.algo, run.task):
+        return
+    path = curve_path(campaign, run)
+    points = read_curve(path)
+    lost = [p for p in points if p["step"] > step]
+    if not lost:
+        return
+    sidecar = superseded_path(path)
+    kept = read_curve(sidecar)  # a kill between the two writes leaves them there already
+    write_curve(sidecar, [*kept, *(p for p in lost if p not in kept)])
+    write_curve(path, [p for p in points if p["step"] <= step])
+    report(
+        f"{run.name}: no run folder here, and its curve went on to step {max(p['step'] for p in lost)} on weights "
+        f"this machine lacks: those {len(lost)} points moved to {sidecar}; training on from step {step}"
+    )
 
 
 def _ended_elsewhere(campaign: Campaign, run: CampaignRun, step: int) -> dict[str, Any] | None:

@@ -241,6 +241,29 @@ def test_a_run_its_committed_curve_shows_ended_elsewhere_is_not_trained_or_finis
     assert registry.read_text() == before
 
 
+def test_curve_points_of_weights_this_machine_lacks_are_superseded_when_the_run_trains_them_again(
+    umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from habi_zoo.runs import campaign as campaigns
+
+    _registry(tmp_path, monkeypatch, bundled_score=1000.0)  # nothing is bundled
+    campaign = load_campaign(_spec(tmp_path, step_cap=BUNDLED_STEPS + 40), curves_dir=tmp_path / "zoo" / "curves")
+    [run] = campaign.runs
+    path = campaigns.curve_path(campaign, run)
+    lost = {"step": BUNDLED_STEPS + 20, "rule": "default", "episodes": 2, "normalized_score": 99.0}
+    for point in ({**lost, "step": BUNDLED_STEPS, "normalized_score": 1.0}, lost):  # another machine's, unfinished
+        campaigns.append_point(path, point)
+    reports: list[str] = []
+    outcome = campaigns.advance(campaign, run, reports.append)
+    assert "ended_elsewhere" not in outcome and outcome["step"] == BUNDLED_STEPS + 40
+    assert any("those 1 points moved to" in line for line in reports), reports
+    curve = read_curve(path)
+    assert [p["step"] for p in curve] == [BUNDLED_STEPS, BUNDLED_STEPS + 20, BUNDLED_STEPS + 40]
+    assert curve[1]["normalized_score"] != 99.0  # measured again, on this machine's weights
+    [moved] = read_curve(campaigns.superseded_path(path))
+    assert (moved["step"], moved["normalized_score"]) == (BUNDLED_STEPS + 20, 99.0)
+
+
 def test_habit_trains_from_the_bundled_teacher_and_bundles_a_better_habit(
     umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

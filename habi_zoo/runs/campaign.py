@@ -17,8 +17,9 @@ at any time:
   ``zoo/curves/<algo>-<task>.csv`` (the ``zoo/`` beside the registry);
 - it stops at the first of: the target score, the step cap, or a plateau (once ``min_steps`` are
   done, none of the last ``plateau_evals`` evaluations beats the best point before them);
-- then it evaluates the last checkpoint on ``final_episodes`` episodes with its best rule and
-  bundles it only if it beats the bundled checkpoint by :data:`BUNDLE_MARGIN_SE` standard errors;
+- then it evaluates its best curve point's checkpoint (:func:`final_choice`; the last one if none
+  is kept) on ``final_episodes`` episodes with its best rule and bundles it only if it beats the
+  bundled checkpoint by :data:`BUNDLE_MARGIN_SE` standard errors;
   a new teacher's habit is trained, evaluated and bundled beside it.
 
 A run's outcome is written last, to ``<log folder>/outcomes/<algo>-<task>.json``: a finished run
@@ -467,13 +468,32 @@ def beats(candidate: dict[str, Any], incumbent: dict[str, Any] | None, margin_se
     return gap > margin_se * se if se > 0 else gap > 0
 
 
-def _bundle_if_better(campaign: Campaign, run: CampaignRun, step: int, report: Callable[[str], None]) -> dict[str, Any]:
-    """The current weights under the best rule of the curve point at ``step``, saved inference-only,
-    evaluated on ``final_episodes`` and bundled when they beat the bundled checkpoint."""
+def final_choice(campaign: Campaign, run: CampaignRun, step: int) -> tuple[int, Path | None]:
+    """The curve point a run stopped at ``step`` is finished with: the best of the points its run
+    folder trained (their checkpoints are kept), the later on a tie, and that checkpoint; else
+    ``step`` and None (its current weights). A plateau's best point lies before its window."""
+    runs = run_dirs(campaign.log_folder, run.algo, run.task)
+    if not runs:
+        return step, None
+    curve = best_by_step([p for p in read_curve(curve_path(campaign, run)) if p["step"] <= step])
+    files = {k: runs[-1] / "checkpoints" / f"step_{k}.zip" for k, _, _ in curve}
+    trained = [(score, k) for k, score, _ in curve if files[k].is_file()]
+    if not trained:
+        return step, None
+    best = max(trained)[1]
+    return best, files[best]
+
+
+def _bundle_if_better(
+    campaign: Campaign, run: CampaignRun, step: int, report: Callable[[str], None], checkpoint: Path | None = None
+) -> dict[str, Any]:
+    """The weights of the curve point at ``step`` (``checkpoint``, default the current weights) under
+    its best rule, saved inference-only, evaluated on ``final_episodes`` and bundled when they beat
+    the bundled checkpoint."""
     points_all = read_curve(curve_path(campaign, run))
     points = [p for p in points_all if p["step"] == step]
     rule_name = max(points, key=lambda p: p["normalized_score"] or -math.inf)["rule"] if points else "default"
-    model = load_model(str(_current_model(campaign, run)), **run.rules.get(rule_name, {}))
+    model = load_model(str(checkpoint or _current_model(campaign, run)), **run.rules.get(rule_name, {}))
     candidate_file = campaign.log_folder / "candidates" / f"{run.name}-step{step}-{rule_name}.zip"
     model.save(candidate_file, inference_only=True)  # the rule becomes the file's own inference settings
     entry = load_registry().get(run.name)
@@ -526,9 +546,12 @@ def bundle_latest(
 def _finish(
     campaign: Campaign, run: CampaignRun, step: int, reason: str, report: Callable[[str], None]
 ) -> dict[str, Any]:
-    """The final evaluation under the best rule, bundling when it beats the bundled checkpoint, then
-    the habit of a bundled teacher."""
-    outcome = {"reason": reason, **_bundle_if_better(campaign, run, step, report)}
+    """The final evaluation of the run's best curve point under its best rule, bundling when it
+    beats the bundled checkpoint, then the habit of a bundled teacher."""
+    final_step, checkpoint = final_choice(campaign, run, step)
+    if final_step != step:
+        report(f"{run.name}: its best curve point is step {final_step}: the final evaluation takes that checkpoint")
+    outcome = {"reason": reason, "stopped_at": step, **_bundle_if_better(campaign, run, final_step, report, checkpoint)}
     if outcome["bundled"] and run.habit is not None:
         outcome["habit"] = habitize(campaign, run, report)
     return outcome

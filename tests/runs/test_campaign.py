@@ -96,7 +96,10 @@ def test_a_killed_campaign_restarts_where_it_stopped_and_bundles_a_better_checkp
     assert kept == [f"step_{s}.zip" for s in steps[1:]]  # the resume points every 10 steps are gone
     entry = load_registry(registry)["dql-maze2d-umaze"]
     assert entry.sha256 == sha256_file(tmp_path / "zoo" / "dql-maze2d-umaze.zip")  # bundled beside the copy
-    assert entry.budget is not None and entry.budget["gradient_steps"] == BUNDLED_STEPS + 60
+    campaign = load_campaign(spec, curves_dir=tmp_path / "zoo" / "curves")
+    trained = [(p["normalized_score"], p["step"]) for p in read_curve(campaign.curves_dir / "dql-maze2d-umaze.csv")]
+    best = max(trained[1:])[1]  # the run's best point (the start is the bundled file's)
+    assert entry.budget is not None and entry.budget["gradient_steps"] == best
     assert entry.budget["paper_gradient_steps"] == 1_000_000 and entry.budget["campaign_train_seconds"] > 0
     assert entry.results is not None and entry.results["episodes"] == 4
     [main] = json.loads((evals / "dql-maze2d-umaze.json").read_text())
@@ -335,6 +338,28 @@ def test_stop_rules_and_the_bundle_margin() -> None:
         {"normalized_score": 54, "normalized_score_se": 2}, {"normalized_score": 50, "normalized_score_se": 1}
     )
     assert beats({"normalized_score": 1.0, "normalized_score_se": 0.5}, None)
+
+
+def test_a_stopped_run_is_finished_with_its_best_kept_curve_point(tmp_path: Path) -> None:
+    from habi_zoo.runs.campaign import append_point, curve_path, final_choice
+
+    campaign = load_campaign(_spec(tmp_path, step_cap=BUNDLED_STEPS + 80), curves_dir=tmp_path / "curves")
+    [run] = campaign.runs
+    assert final_choice(campaign, run, BUNDLED_STEPS + 80) == (BUNDLED_STEPS + 80, None)  # no run folder: its weights
+    checkpoints = tmp_path / "logs" / "dql" / "maze2d-umaze_1" / "checkpoints"
+    checkpoints.mkdir(parents=True)
+    scores = {0: 50.0, 20: 30.0, 40: 42.0, 60: 41.0, 80: 35.0}  # a plateau after step 20,040; the start scores best
+    for offset, score in scores.items():
+        for rule, delta in (("a", 0.0), ("b", -5.0)):
+            point = {"step": BUNDLED_STEPS + offset, "rule": rule, "episodes": 2, "normalized_score": score + delta}
+            append_point(curve_path(campaign, run), point)
+        if offset:
+            (checkpoints / f"step_{BUNDLED_STEPS + offset}.zip").write_bytes(b"")
+    step, checkpoint = final_choice(campaign, run, BUNDLED_STEPS + 80)
+    assert step == BUNDLED_STEPS + 40 and checkpoint == checkpoints / f"step_{BUNDLED_STEPS + 40}.zip"
+    (checkpoints / f"step_{BUNDLED_STEPS + 40}.zip").unlink()  # not kept: the next best that is
+    assert final_choice(campaign, run, BUNDLED_STEPS + 80)[0] == BUNDLED_STEPS + 60
+    assert final_choice(campaign, run, BUNDLED_STEPS + 20)[0] == BUNDLED_STEPS + 20  # points after the stop are not its
 
 
 def test_a_campaign_file_with_a_typo_is_refused(tmp_path: Path) -> None:

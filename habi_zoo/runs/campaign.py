@@ -435,7 +435,7 @@ def _supersede_lost_points(campaign: Campaign, run: CampaignRun, step: int, repo
     write_curve(path, [p for p in points if p["step"] <= step])
     report(
         f"{run.name}: no run folder here, and its curve went on to step {max(p['step'] for p in lost)} on weights "
-        f"this machine lacks: those {len(lost)} points moved to {sidecar}; training on from step {step}"
+        f"this machine lacks: {len(lost)} curve point(s) moved to {sidecar}; training on from step {step}"
     )
 
 

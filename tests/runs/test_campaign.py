@@ -258,8 +258,8 @@ def test_curve_points_of_weights_this_machine_lacks_are_superseded_when_the_run_
         campaigns.append_point(path, point)
     reports: list[str] = []
     outcome = campaigns.advance(campaign, run, reports.append)
-    assert "ended_elsewhere" not in outcome and outcome["step"] == BUNDLED_STEPS + 40
-    assert any("those 1 points moved to" in line for line in reports), reports
+    assert "ended_elsewhere" not in outcome and outcome["stopped_at"] == BUNDLED_STEPS + 40
+    assert any("1 curve point(s) moved to" in line for line in reports), reports
     curve = read_curve(path)
     assert [p["step"] for p in curve] == [BUNDLED_STEPS, BUNDLED_STEPS + 20, BUNDLED_STEPS + 40]
     assert curve[1]["normalized_score"] != 99.0  # measured again, on this machine's weights

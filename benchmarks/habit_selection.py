@@ -73,16 +73,13 @@ def main() -> None:
                 deterministic=False,
                 name=name,
             )
-            scores = normalized_score(task, result.returns)
-            row = {
-                "critic": critic,
-                "candidates": n,
-                "score": float(scores.mean()),
-                "se": float(scores.std(ddof=1) / np.sqrt(len(scores))) if len(scores) > 1 else 0.0,
-                "mean_return": result.mean_return,
-            }
+            row = {"critic": critic, "candidates": n, **result.summary(normalized_score(task, result.returns))}
             rows.append(row)
-            print(f"{name}: {row['score']:.1f} +- {row['se']:.1f} (return {row['mean_return']:.1f})", flush=True)
+            print(
+                f"{name}: {row['normalized_score']:.1f} +- {row['normalized_score_se']:.1f} "
+                f"(return {row['mean_return']:.1f})",
+                flush=True,
+            )
     if args.out:
         args.out.write_text(json.dumps({"habit": args.habit, "teacher": args.teacher, "task": task, "rows": rows}))
 

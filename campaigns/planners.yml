@@ -28,6 +28,11 @@ runs:
     rules:
       ema-argmax: {inference_actor: ema, selection: argmax}
       online-softmax: {inference_actor: online, selection: softmax}
+    # hi.yml's maze2d and kitchen recipes are for DV teachers, whose plans cost: a DQL teacher
+    # labels 100,000 states x 50 candidates in minutes (the bundled hi-dql-maze2d-* recipe)
+    habit:
+      n_timesteps: 20000
+      hyperparameters: {max_states: 100000, label_candidates: 50, label_stored: 20, visit_rounds: 0}
   - {<<: *dql_maze, task: maze2d-large}
   - {<<: *dql_maze, task: maze2d-umaze}
   - {<<: *dql_maze, task: kitchen-partial-scripted, target: 50}

@@ -24,10 +24,12 @@ ZOO_KEYS = {"n_timesteps": "gradient steps to train for", "teacher_algo": "the a
 PROFILES = ("paper", "cpu")
 
 
-def _check_keys(entry: dict[str, Any], allowed: list[str], where: str) -> None:
+def check_keys(entry: dict[str, Any], allowed: list[str], where: str, kind: str = "hyperparameter") -> None:
+    """A ValueError naming ``where`` and the closest allowed names for the first key of ``entry``
+    not in ``allowed`` (``kind``: what a key is, for the message)."""
     for key in entry:
         if key not in allowed:
-            raise ValueError(f"{where}: unknown hyperparameter {key!r}.{did_you_mean(key, allowed)}")
+            raise ValueError(f"{where}: unknown {kind} {key!r}.{did_you_mean(key, allowed)}")
 
 
 def read_hyperparams_file(path: Path, config_class: type[AlgoConfig]) -> dict[str, dict[str, Any]]:
@@ -43,8 +45,8 @@ def read_hyperparams_file(path: Path, config_class: type[AlgoConfig]) -> dict[st
         if not isinstance(entry, dict):
             raise ValueError(f"{path}: entry {task!r} must be a mapping")
         cpu = entry.get("cpu") or {}
-        _check_keys({k: v for k, v in entry.items() if k != "cpu"}, allowed, f"{path} [{task}]")
-        _check_keys(cpu, allowed, f"{path} [{task}.cpu]")
+        check_keys({k: v for k, v in entry.items() if k != "cpu"}, allowed, f"{path} [{task}]")
+        check_keys(cpu, allowed, f"{path} [{task}.cpu]")
         data[task] = entry
     return data
 

@@ -46,7 +46,7 @@ import torch
 import yaml
 
 from habi_zoo.algos import ALGORITHM_NAMES, algorithm_class, load_model
-from habi_zoo.algos.hyperparams import load_hyperparams
+from habi_zoo.algos.hyperparams import check_keys, load_hyperparams
 from habi_zoo.common.checkpoint import CheckpointError, read_header, same_contents
 from habi_zoo.data.tasks import get_task
 from habi_zoo.datagen.by_task import ensure_dataset
@@ -159,6 +159,7 @@ def load_campaign(
         if run.algo not in ALGORITHM_NAMES:
             raise ValueError(f"{path}: run {i} has algo {run.algo!r}; choose from {', '.join(ALGORITHM_NAMES)}")
         get_task(run.task)  # raises with the known tasks
+        _check_settings(path, run)
         if run.step_cap < 1 or run.eval_every < 1 or run.plateau_evals < 1 or (run.save_every or 1) < 1:
             raise ValueError(f"{path}: run {run.name}: step_cap, eval_every, save_every and plateau_evals must be >= 1")
         runs.append(run)
@@ -170,6 +171,22 @@ def load_campaign(
     name = str(raw.get("name") or path.stem)
     folder = log_folder or Path(raw.get("log_folder") or Path("logs") / "campaigns" / name)
     return Campaign(name, tuple(runs), folder, curves_dir or zoo_folder() / "curves")
+
+
+HABIT_KEYS = ("n_timesteps", "hyperparameters")
+
+
+def _check_settings(path: Path, run: CampaignRun) -> None:
+    """A ValueError, at load and not hours into a campaign, for a key that the run's hyperparameters,
+    decision rules or habit recipe cannot take."""
+    where, algo = f"{path}: run {run.name}", algorithm_class(run.algo)
+    check_keys(run.hyperparameters, algo.config_class.accepted_names(), f"{where} hyperparameters")
+    for rule, settings in run.rules.items():
+        check_keys(settings or {}, algo.sampler_class.names(), f"{where} rule {rule!r}", "inference setting")
+    if run.habit is not None:
+        check_keys(run.habit, list(HABIT_KEYS), f"{where} habit", "key")
+        habit_hp = run.habit.get("hyperparameters") or {}
+        check_keys(habit_hp, algorithm_class("hi").config_class.accepted_names(), f"{where} habit hyperparameters")
 
 
 # ---- the curve ---------------------------------------------------------------------------
@@ -600,6 +617,8 @@ def habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None]
     bundled = beats(row, entry.results if entry.status == "bundled" else None)
     if bundled:
         budget = _budget("hi", run.task, read_header(final).num_timesteps, "cpu") | {"teacher": run.name}
+        if habit.get("hyperparameters"):
+            budget["hyperparameters"] = dict(habit["hyperparameters"])  # the recipe beside hi.yml's
         budget["train_wall_time_s"] = round(seconds, 1)  # labeling included
         bundle_for_inference(name, final, registry_results(row), budget)
         _write_eval_records(campaign, run, name, resolve(name), row, report)

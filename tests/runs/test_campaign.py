@@ -11,6 +11,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 import pytest
 import yaml
@@ -287,6 +288,7 @@ def test_habit_trains_from_the_bundled_teacher_and_bundles_a_better_habit(
     entry = load_registry(registry)["hi-dql-maze2d-umaze"]
     assert entry.sha256 == sha256_file(tmp_path / "zoo" / "hi-dql-maze2d-umaze.zip")  # beside the copy
     assert entry.budget is not None and entry.budget["teacher"] == "dql-maze2d-umaze"
+    assert entry.budget["hyperparameters"] == habit["hyperparameters"]  # the recipe, beside the file
     assert HI.load(tmp_path / "zoo" / "hi-dql-maze2d-umaze.zip").num_timesteps == 20
     [main] = json.loads((tmp_path / "zoo" / "evals" / "hi-dql-maze2d-umaze.json").read_text())
     assert main["normalized_score"] == pytest.approx(entry.results["normalized_score"], abs=1e-3)
@@ -369,6 +371,24 @@ def test_a_campaign_file_with_a_typo_is_refused(tmp_path: Path) -> None:
         load_campaign(spec)
     spec.write_text(yaml.safe_dump({"runs": [{"algo": "ppo", "task": "maze2d-umaze", "step_cap": 10}]}))
     with pytest.raises(ValueError, match="choose from dql, dv, hi"):
+        load_campaign(spec)
+
+
+@pytest.mark.parametrize(
+    ("setting", "message"),
+    [
+        ({"hyperparameters": {"etaa": 1.0}}, "run dql-maze2d-umaze hyperparameters: unknown hyperparameter 'etaa'"),
+        ({"rules": {"fast": {"n_candidate": 5}}}, "rule 'fast': unknown inference setting 'n_candidate'.*n_candidates"),
+        ({"habit": {"n_steps": 10}}, "habit: unknown key 'n_steps'.*n_timesteps"),
+        ({"habit": {"hyperparameters": {"latnt_dim": 8}}}, "habit hyperparameters: .*'latnt_dim'.*latent_dim"),
+    ],
+)
+def test_a_setting_the_run_cannot_take_is_refused_when_the_campaign_loads(
+    tmp_path: Path, setting: dict[str, Any], message: str
+) -> None:
+    spec = tmp_path / "bad.yml"
+    spec.write_text(yaml.safe_dump({"runs": [{"algo": "dql", "task": "maze2d-umaze", "step_cap": 10, **setting}]}))
+    with pytest.raises(ValueError, match=message):
         load_campaign(spec)
 
 

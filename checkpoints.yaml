@@ -736,32 +736,26 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/pointmaze/large-v2
     file: dv-maze2d-large.zip
-    sha256: 5d5cd66a99a31d6130d97eec156af10d7296ae58d6b1936fedf00b3c6a6e8a98
+    sha256: 513cb348687ccba3cade024bc9ca14215ea3695d87eb914477486be1fa228aca
     bundled_path: zoo/dv-maze2d-large.zip
     budget:
-      gradient_steps: 20000
+      gradient_steps: 40000
       paper_gradient_steps: 1000000
       profile: cpu
-      d_model: 128
-      depth: 2
-      batch_size: 64
-      ema_decay: 0.999
-      seed: 0
-      train_wall_time_s: 4512
-      eval_candidates: 10
-      eval_sampling_steps: 10
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread, two or three jobs at once
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      rule: default
+      campaign_train_seconds: 12440.1
     results:
-      normalized_score: 10.249
-      normalized_score_se: 2.394
-      paper_score: 58.932
-      paper_score_se: 10.17
+      normalized_score: 43.5
+      normalized_score_se: 6.248
+      paper_score: 76.108
+      paper_score_se: 11.062
       paper_metric: steps after the first arrival, on D4RL maze2d-large-v1's references
-      mean_return: 49.84
-      return_se: 10.985
-      success_rate: 0.28
+      mean_return: 202.39
+      return_se: 28.666
+      success_rate: 0.35
       episodes: 100
-      decisions_per_second: 14.5
+      decisions_per_second: 24.6
       seed: 0
       n_envs: 10
       deterministic: true
@@ -770,8 +764,6 @@ checkpoints:
         n_candidates: 10
         sampling_steps: 10
       dataset_id: habi-zoo/pointmaze/large-v2
-      note: 'CPU budget (2% of the paper''s steps); sampler saved with 10 candidates and 10 DDIM steps (paper: 50 and 20);
-        evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/large-v2 references'
   dv-hopper-medium:
     algo: dv
     task: hopper-medium

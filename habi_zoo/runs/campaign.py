@@ -535,6 +535,19 @@ def _bundle_if_better(
     return outcome
 
 
+def _bundled_candidate(campaign: Campaign, run: CampaignRun) -> Path | None:
+    """The run's final candidate that is the bundled file now (bundled by a call that has not
+    written its outcome yet, e.g. one training the habit), else None."""
+    entry = load_registry().get(run.name)
+    if entry is None or entry.status != "bundled":
+        return None
+    bundled = resolve(run.name)
+    for candidate in sorted((campaign.log_folder / "candidates").glob(f"{run.name}-step*.zip")):
+        if same_contents(candidate, bundled):
+            return candidate
+    return None
+
+
 def _bundled_row(name: str) -> dict[str, Any]:
     """The evaluation row recorded for the bundled file of ``name`` (zoo/evals), else its registry results."""
     return read_eval_record(name) or dict(load_registry()[name].results or {})
@@ -645,6 +658,8 @@ def run_status(campaign: Campaign, run: CampaignRun) -> dict[str, Any]:
         steps = outcome["step"] if outcome is not None else steps
     if outcome is not None:
         state = f"done: {outcome['reason']}" + (" (bundled)" if outcome.get("bundled") else "")
+    elif reason is not None and _bundled_candidate(campaign, run) is not None:
+        state = f"to finish (teacher bundled, its habit next): {reason}"
     elif reason is not None:  # stopped here, killed before its outcome: the next run only finishes it
         state = f"to finish (its final evaluation): {reason}"
     else:

@@ -189,7 +189,7 @@ def test_a_run_still_training_bundles_its_latest_point_and_trains_on(
 def test_a_run_killed_after_bundling_its_teacher_restarts_at_its_habit_without_evaluating_again(
     umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    from habi_zoo.runs.campaign import advance, outcome_path
+    from habi_zoo.runs.campaign import advance, outcome_path, run_status
 
     registry = _registry(tmp_path, monkeypatch, bundled_score=-1000.0)
     campaign = load_campaign(_spec(tmp_path, step_cap=BUNDLED_STEPS), curves_dir=tmp_path / "zoo" / "curves")
@@ -198,6 +198,7 @@ def test_a_run_killed_after_bundling_its_teacher_restarts_at_its_habit_without_e
     assert first["bundled"] and first["final"]["episodes"] == 4
     bundled = load_registry(registry)["dql-maze2d-umaze"].sha256
     outcome_path(campaign, run).unlink()  # killed before the outcome was written, e.g. in the habit
+    assert run_status(campaign, run)["state"].startswith("to finish (teacher bundled, its habit next)")
     evaluations = sorted((campaign.log_folder / "evals").iterdir())
     reports: list[str] = []
     again = advance(campaign, run, reports.append)

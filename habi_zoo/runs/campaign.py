@@ -663,7 +663,7 @@ def run_status(campaign: Campaign, run: CampaignRun) -> dict[str, Any]:
     elif reason is not None:  # stopped here, killed before its outcome: the next run only finishes it
         state = f"to finish (its final evaluation): {reason}"
     else:
-        state = "running" if runs else "not started"
+        state = "in progress (its run folder resumes)" if runs else "not started"
     return {
         "run": run.name,
         "steps": steps,

@@ -134,6 +134,10 @@ def test_without_its_run_folder_a_run_continues_the_bundled_checkpoint_and_keeps
         time.sleep(0.2)
     first.send_signal(signal.SIGKILL)
     first.wait(timeout=30)
+    from habi_zoo.runs.campaign import run_status
+
+    campaign = load_campaign(spec, curves_dir=tmp_path / "zoo" / "curves")
+    assert run_status(campaign, campaign.runs[0])["state"] == "in progress (its run folder resumes)"
     shutil.rmtree(tmp_path / "logs" / "dql")  # a fresh machine: the run folder is gone
     second = _campaign(tmp_path, spec)
     out, _ = second.communicate(timeout=900)

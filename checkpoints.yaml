@@ -385,44 +385,36 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/walker2d/medium-v0
     file: dql-walker2d-medium.zip
-    sha256: c245d4a7847688d1aac2bbbdecccb7685e0bbe83012c61bed472a8b2652a86d5
+    sha256: 2229440617d974832498c37a6e3d9af0e2283cb20d5f2c286e97dc29828c5bee
     bundled_path: zoo/dql-walker2d-medium.zip
     budget:
-      gradient_steps: 15000
+      gradient_steps: 50000
       paper_gradient_steps: 2000000
       profile: cpu
-      hidden_sizes:
-      - 256
-      - 256
-      - 256
-      batch_size: 256
-      eta: 1.0
-      seed: 0
-      train_wall_time_s: 1200
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      rule: ema-argmax
+      campaign_train_seconds: 2709.1
     results:
-      normalized_score: 13.043
-      normalized_score_se: 0.371
-      paper_score: 13.043
-      paper_score_se: 0.371
+      normalized_score: 77.507
+      normalized_score_se: 1.295
+      paper_score: 77.507
+      paper_score_se: 1.295
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 600.406
-      return_se: 17.015
+      mean_return: 3559.705
+      return_se: 59.445
       success_rate: null
       episodes: 100
-      decisions_per_second: 369.8
+      decisions_per_second: 404.5
       seed: 0
       n_envs: 10
       deterministic: true
       noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 50
-        selection: softmax
+        selection: argmax
         temperature: 1.0
-        inference_actor: online
+        inference_actor: ema
       dataset_id: habi-zoo/walker2d/medium-v0
-      note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
-        on habi-zoo's regenerated walker2d-medium data (D4RL's procedure, not D4RL's files)
   dql-walker2d-medium-replay:
     algo: dql
     task: walker2d-medium-replay

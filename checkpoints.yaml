@@ -1514,32 +1514,26 @@ checkpoints:
     dataset_id: habi-zoo/walker2d/medium-v0
     teacher: dql-walker2d-medium
     file: hi-walker2d-medium.zip
-    sha256: 1a26d2029caa0544fb6a08bbebf60b26df3772ab308d063fab9ce6b4bf64a468
+    sha256: e8305dbb5dad4e1af418b65cc488ee861a7e2300311876aececa7886037a8bdc
     bundled_path: zoo/hi-walker2d-medium.zip
     budget:
       gradient_steps: 20000
       paper_gradient_steps: 1000000
       profile: cpu
-      labeled_states: 100000
-      teacher_candidates: 50
-      stored_candidates: 10
-      latent_dim: 256
-      hidden_size: 256
-      seed: 0
-      train_wall_time_s: 484
-      labeling_wall_time_s: 335
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      teacher: dql-walker2d-medium
+      train_wall_time_s: 907.6
     results:
-      normalized_score: 9.692
-      normalized_score_se: 0.102
-      paper_score: 9.692
-      paper_score_se: 0.102
+      normalized_score: 81.148
+      normalized_score_se: 0.779
+      paper_score: 81.148
+      paper_score_se: 0.779
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 446.557
-      return_se: 4.662
+      mean_return: 3726.889
+      return_se: 35.772
       success_rate: null
       episodes: 100
-      decisions_per_second: 4250.8
+      decisions_per_second: 11777.2
       seed: 0
       n_envs: 10
       deterministic: true
@@ -1548,8 +1542,6 @@ checkpoints:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/walker2d/medium-v0
-      note: habitized from dql-walker2d-medium; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes
-        100 --n-envs 10 on habi-zoo's regenerated walker2d-medium data
   hi-walker2d-medium-replay:
     algo: hi
     task: walker2d-medium-replay

@@ -1116,7 +1116,7 @@ checkpoints:
     dataset_id: habi-zoo/pointmaze/medium-v2
     teacher: dql-maze2d-medium
     file: hi-dql-maze2d-medium.zip
-    sha256: efab991ad1a61456cc5ac6d70ef9ac155d3548a3d238ac64f9aaa79b5b157521
+    sha256: b515cdd2ba8a44cfe832204d3506bbd64a2eb7ccf0f13b9702addff0a4afcd92
     bundled_path: zoo/hi-dql-maze2d-medium.zip
     budget:
       gradient_steps: 20000
@@ -1125,22 +1125,22 @@ checkpoints:
       labeled_states: 100000
       teacher_candidates: 50
       stored_candidates: 20
-      latent_dim: 256
-      hidden_size: 256
+      latent_dim: 128
+      hidden_size: 128
       seed: 0
-      train_wall_time_s: 837
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread, three jobs at once
+      train_wall_time_s: 598
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread, beside another job
     results:
-      normalized_score: 18.861
-      normalized_score_se: 2.445
-      paper_score: 104.303
-      paper_score_se: 8.902
+      normalized_score: 18.828
+      normalized_score_se: 2.432
+      paper_score: 103.027
+      paper_score_se: 8.572
       paper_metric: steps after the first arrival, on D4RL maze2d-medium-v1's references
-      mean_return: 83.17
-      return_se: 8.373
-      success_rate: 0.63
+      mean_return: 83.06
+      return_se: 8.33
+      success_rate: 0.65
       episodes: 100
-      decisions_per_second: 11005.1
+      decisions_per_second: 24521.1
       seed: 0
       n_envs: 10
       deterministic: true
@@ -1149,9 +1149,27 @@ checkpoints:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/pointmaze/medium-v2
-      note: CPU budget, habitized from the bundled dql-maze2d-medium (100,000 labeled states, 50 teacher candidates each,
-        labeling included in the wall time); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/medium-v2
-        references
+      n1:
+        normalized_score: 17.29
+        normalized_score_se: 2.453
+        paper_score: 105.203
+        paper_score_se: 8.523
+        paper_metric: steps after the first arrival, on D4RL maze2d-medium-v1's references
+        mean_return: 77.79
+        return_se: 8.402
+        success_rate: 0.66
+        episodes: 100
+        decisions_per_second: 42157.1
+        seed: 0
+        n_envs: 10
+        deterministic: true
+        noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/pointmaze/medium-v2
+      note: CPU budget, habitized from the bundled dql-maze2d-medium with 128-wide nets (the 256-wide habit of the same recipe
+        scored alike and decided 1.2-1.6x slower); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/medium-v2
   hi-maze2d-large:
     algo: hi
     task: maze2d-large
@@ -1202,7 +1220,7 @@ checkpoints:
     dataset_id: habi-zoo/pointmaze/large-v2
     teacher: dql-maze2d-large
     file: hi-dql-maze2d-large.zip
-    sha256: a0e0925846bf765fb97260f4b871d211453636747ca9d6a3e36fb3f93e37fec6
+    sha256: 7ec7edf12228496109f537f54371f72411a71122bb221d6effb673a2988470c7
     bundled_path: zoo/hi-dql-maze2d-large.zip
     budget:
       gradient_steps: 20000
@@ -1211,22 +1229,22 @@ checkpoints:
       labeled_states: 100000
       teacher_candidates: 50
       stored_candidates: 20
-      latent_dim: 256
-      hidden_size: 256
+      latent_dim: 128
+      hidden_size: 128
       seed: 0
-      train_wall_time_s: 877
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread, three jobs at once
+      train_wall_time_s: 962
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread, beside another job
     results:
-      normalized_score: 12.956
-      normalized_score_se: 1.656
-      paper_score: 90.146
-      paper_score_se: 11.348
+      normalized_score: 14.898
+      normalized_score_se: 1.876
+      paper_score: 92.151
+      paper_score_se: 11.493
       paper_metric: steps after the first arrival, on D4RL maze2d-large-v1's references
-      mean_return: 62.26
-      return_se: 7.596
+      mean_return: 71.17
+      return_se: 8.607
       success_rate: 0.43
       episodes: 100
-      decisions_per_second: 9387.2
+      decisions_per_second: 25474.3
       seed: 0
       n_envs: 10
       deterministic: true
@@ -1235,9 +1253,27 @@ checkpoints:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/pointmaze/large-v2
-      note: CPU budget, habitized from the bundled dql-maze2d-large (100,000 labeled states, 50 teacher candidates each, labeling
-        included in the wall time); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/large-v2
-        references
+      n1:
+        normalized_score: 15.668
+        normalized_score_se: 1.99
+        paper_score: 91.455
+        paper_score_se: 11.516
+        paper_metric: steps after the first arrival, on D4RL maze2d-large-v1's references
+        mean_return: 74.7
+        return_se: 9.129
+        success_rate: 0.42
+        episodes: 100
+        decisions_per_second: 44417.0
+        seed: 0
+        n_envs: 10
+        deterministic: true
+        noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/pointmaze/large-v2
+      note: CPU budget, habitized from the bundled dql-maze2d-large with 128-wide nets (the 256-wide habit of the same recipe
+        scored alike and decided 1.2-1.6x slower); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/large-v2
   hi-hopper-medium:
     algo: hi
     task: hopper-medium

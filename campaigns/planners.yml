@@ -29,11 +29,18 @@ runs:
       ema-argmax: {inference_actor: ema, selection: argmax}
       online-softmax: {inference_actor: online, selection: softmax}
     # hi.yml's maze2d and kitchen recipes are for DV teachers, whose plans cost: a DQL teacher
-    # labels 100,000 states x 50 candidates in minutes (the bundled hi-dql-maze2d-* recipe)
+    # labels 100,000 states x 50 candidates in minutes. Maze habits keep 128-wide nets, like their
+    # 3x128 teachers (the bundled hi-dql-maze2d-medium/-large: same scores as 256, faster decisions)
     habit:
       n_timesteps: 20000
-      hyperparameters: {max_states: 100000, label_candidates: 50, label_stored: 20, visit_rounds: 0}
+      hyperparameters: &dql_habit {max_states: 100000, label_candidates: 50, label_stored: 20, visit_rounds: 0, latent_dim: 128, hidden_size: 128}
   - {<<: *dql_maze, task: maze2d-large}
   - {<<: *dql_maze, task: maze2d-umaze}
-  - {<<: *dql_maze, task: kitchen-partial-scripted, target: 50}
-  - {<<: *dql_maze, task: kitchen-mixed-scripted, target: 50}
+  - &dql_kitchen
+    <<: *dql_maze
+    task: kitchen-partial-scripted
+    target: 50
+    habit:  # the kitchen DQL teachers are 3x256
+      n_timesteps: 20000
+      hyperparameters: {<<: *dql_habit, latent_dim: 256, hidden_size: 256}
+  - {<<: *dql_kitchen, task: kitchen-mixed-scripted}

@@ -1169,7 +1169,7 @@ checkpoints:
           batch_precision: float32
         dataset_id: habi-zoo/pointmaze/medium-v2
       note: CPU budget, habitized from the bundled dql-maze2d-medium with 128-wide nets (the 256-wide habit of the same recipe
-        scored alike and decided 1.2-1.6x slower); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/medium-v2
+        scored alike and decided 1.0-1.6x slower for one observation); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/medium-v2
   hi-maze2d-large:
     algo: hi
     task: maze2d-large
@@ -1273,7 +1273,7 @@ checkpoints:
           batch_precision: float32
         dataset_id: habi-zoo/pointmaze/large-v2
       note: CPU budget, habitized from the bundled dql-maze2d-large with 128-wide nets (the 256-wide habit of the same recipe
-        scored alike and decided 1.2-1.6x slower); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/large-v2
+        scored alike and decided 1.0-1.6x slower for one observation); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/large-v2
   hi-hopper-medium:
     algo: hi
     task: hopper-medium

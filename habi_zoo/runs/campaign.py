@@ -515,7 +515,7 @@ def _bundle_if_better(
     model.save(candidate_file, inference_only=True)  # the rule becomes the file's own inference settings
     entry = load_registry().get(run.name)
     incumbent = entry.results if entry is not None and entry.status == "bundled" else None
-    if incumbent is not None and same_contents(candidate_file, resolve(run.name)):
+    if incumbent is not None and _is_bundled_file(run.name, candidate_file):
         # bundled by an earlier call killed before it wrote the outcome (e.g. during the habit)
         report(f"{run.name}: the bundled file is already this checkpoint ({incumbent['normalized_score']:.1f})")
         return {"run": asdict(run), "step": step, "rule": rule_name, "final": _bundled_row(run.name), "bundled": True}
@@ -535,17 +535,17 @@ def _bundle_if_better(
     return outcome
 
 
+def _is_bundled_file(name: str, path: Path) -> bool:
+    """Whether the registry entry ``name`` is bundled with the same header and weights as ``path``."""
+    entry = load_registry().get(name)
+    return entry is not None and entry.status == "bundled" and same_contents(path, resolve(name))
+
+
 def _bundled_candidate(campaign: Campaign, run: CampaignRun) -> Path | None:
     """The run's final candidate that is the bundled file now (bundled by a call that has not
     written its outcome yet, e.g. one training the habit), else None."""
-    entry = load_registry().get(run.name)
-    if entry is None or entry.status != "bundled":
-        return None
-    bundled = resolve(run.name)
-    for candidate in sorted((campaign.log_folder / "candidates").glob(f"{run.name}-step*.zip")):
-        if same_contents(candidate, bundled):
-            return candidate
-    return None
+    candidates = sorted((campaign.log_folder / "candidates").glob(f"{run.name}-step*.zip"))
+    return next((c for c in candidates if _is_bundled_file(run.name, c)), None)
 
 
 def _bundled_row(name: str) -> dict[str, Any]:

@@ -171,32 +171,26 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/hopper/medium-replay-v0
     file: dql-hopper-medium-replay.zip
-    sha256: 26556466b0ce46d9ad801b5ae5bb6c57b856cdb32ea57bed920093b21ba43b5b
+    sha256: d4f1a119c23b1b169a2a052b7db748f9b6505bd5675d2ed076e7757019a16481
     bundled_path: zoo/dql-hopper-medium-replay.zip
     budget:
-      gradient_steps: 15000
+      gradient_steps: 75000
       paper_gradient_steps: 2000000
       profile: cpu
-      hidden_sizes:
-      - 256
-      - 256
-      - 256
-      batch_size: 256
-      eta: 1.0
-      seed: 0
-      train_wall_time_s: 1176
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      rule: ema-argmax
+      campaign_train_seconds: 3833.2
     results:
-      normalized_score: 18.985
-      normalized_score_se: 0.046
-      paper_score: 18.985
-      paper_score_se: 0.046
+      normalized_score: 99.204
+      normalized_score_se: 0.512
+      paper_score: 99.204
+      paper_score_se: 0.512
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 597.601
-      return_se: 1.501
+      mean_return: 3208.391
+      return_se: 16.673
       success_rate: null
       episodes: 100
-      decisions_per_second: 422.5
+      decisions_per_second: 435.6
       seed: 0
       n_envs: 10
       deterministic: true
@@ -207,8 +201,6 @@ checkpoints:
         temperature: 1.0
         inference_actor: ema
       dataset_id: habi-zoo/hopper/medium-replay-v0
-      note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
-        on habi-zoo's regenerated hopper-medium-replay data (D4RL's procedure, not D4RL's files)
   dql-hopper-medium-expert:
     algo: dql
     task: hopper-medium-expert
@@ -1169,7 +1161,8 @@ checkpoints:
           batch_precision: float32
         dataset_id: habi-zoo/pointmaze/medium-v2
       note: CPU budget, habitized from the bundled dql-maze2d-medium with 128-wide nets (the 256-wide habit of the same recipe
-        scored alike and decided 1.0-1.6x slower for one observation); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/medium-v2
+        scored alike and decided 1.0-1.6x slower for one observation); evaluated with habi-zoo eval --episodes 100 --n-envs
+        10 on habi-zoo/pointmaze/medium-v2
   hi-maze2d-large:
     algo: hi
     task: maze2d-large
@@ -1273,7 +1266,8 @@ checkpoints:
           batch_precision: float32
         dataset_id: habi-zoo/pointmaze/large-v2
       note: CPU budget, habitized from the bundled dql-maze2d-large with 128-wide nets (the 256-wide habit of the same recipe
-        scored alike and decided 1.0-1.6x slower for one observation); evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/large-v2
+        scored alike and decided 1.0-1.6x slower for one observation); evaluated with habi-zoo eval --episodes 100 --n-envs
+        10 on habi-zoo/pointmaze/large-v2
   hi-hopper-medium:
     algo: hi
     task: hopper-medium
@@ -1342,32 +1336,26 @@ checkpoints:
     dataset_id: habi-zoo/hopper/medium-replay-v0
     teacher: dql-hopper-medium-replay
     file: hi-hopper-medium-replay.zip
-    sha256: 6dec2873c51b9e6ff99d0b6796aaacb9a7570ebd1a7d3d0a7c89e094d2fd2203
+    sha256: 8cb01c886a706dc8e3001cddc601b29ce6278b73b45b98ba68b79d16074815bf
     bundled_path: zoo/hi-hopper-medium-replay.zip
     budget:
       gradient_steps: 20000
       paper_gradient_steps: 1000000
       profile: cpu
-      labeled_states: 100000
-      teacher_candidates: 50
-      stored_candidates: 10
-      latent_dim: 256
-      hidden_size: 256
-      seed: 0
-      train_wall_time_s: 800
-      labeling_wall_time_s: 278
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      teacher: dql-hopper-medium-replay
+      train_wall_time_s: 878.1
     results:
-      normalized_score: 18.544
-      normalized_score_se: 0.05
-      paper_score: 18.544
-      paper_score_se: 0.05
+      normalized_score: 37.278
+      normalized_score_se: 0.516
+      paper_score: 37.278
+      paper_score_se: 0.516
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 583.253
-      return_se: 1.615
+      mean_return: 1192.98
+      return_se: 16.789
       success_rate: null
       episodes: 100
-      decisions_per_second: 10547.1
+      decisions_per_second: 10062.8
       seed: 0
       n_envs: 10
       deterministic: true
@@ -1376,8 +1364,6 @@ checkpoints:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/hopper/medium-replay-v0
-      note: habitized from dql-hopper-medium-replay; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes
-        100 --n-envs 10 on habi-zoo's regenerated hopper-medium-replay data
   hi-hopper-medium-expert:
     algo: hi
     task: hopper-medium-expert

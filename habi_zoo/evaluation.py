@@ -20,6 +20,7 @@ from habi_zoo.data.dataset import OfflineDataset
 from habi_zoo.data.minari_io import open_minari
 from habi_zoo.data.tasks import PaperScoring, get_task
 from habi_zoo.envs import make_env
+from habi_zoo.registry import sha256_file
 
 
 def reference_scores(task_or_dataset: str | OfflineDataset | Any) -> tuple[float, float]:
@@ -316,6 +317,17 @@ def episode_blocks(episodes: int, n_blocks: int) -> list[tuple[int, int]]:
             blocks.append((start, count))
         start += count
     return blocks
+
+
+def resumable_settings(model: Any, path: Path) -> dict[str, Any]:
+    """What the blocks of a resumable evaluation depend on besides task and seed: the model file,
+    its sha256 and the sampler settings it plays with."""
+    return {"model": str(path), "sha256": sha256_file(path), "sampler": model._sampler_settings()}
+
+
+def settings_key(settings: dict[str, Any]) -> str:
+    """12 hex digits naming ``settings``, so that each file and sampler gets a resume folder of its own."""
+    return hashlib.sha256(json.dumps(settings, sort_keys=True, default=str).encode()).hexdigest()[:12]
 
 
 def evaluate_resumable(

@@ -15,8 +15,8 @@ from habi_zoo.common.checkpoint import CheckpointError
 from habi_zoo.common.ray_runtime import RayNotInstalledError
 from habi_zoo.data.tasks import UnknownTaskError, get_task
 from habi_zoo.distributed.evaluation import distributed_evaluate
-from habi_zoo.evaluation import evaluate, evaluate_resumable, evaluation_row
-from habi_zoo.registry import RegistryError, resolve, sha256_file
+from habi_zoo.evaluation import evaluate, evaluate_resumable, evaluation_row, resumable_settings, settings_key
+from habi_zoo.registry import RegistryError, resolve
 from habi_zoo.runs.folders import newest_finished_model
 
 
@@ -45,8 +45,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--resume-dir",
         type=Path,
-        help="save each block of 10 episodes under this folder as it finishes; a rerun continues where an "
-        "interrupted one stopped (deterministic mode, one process)",
+        help="save each block of 10 episodes under this folder (a subfolder per model file and sampler) as it "
+        "finishes; a rerun continues where an interrupted one stopped (deterministic mode, one process)",
     )
     parser.add_argument("--no-progress", action="store_true")
     return parser
@@ -84,9 +84,8 @@ def evaluate_models(
                 str(name), task, episodes, seed, deterministic, n_envs, shards, overrides, ray_address
             )
         elif resume_dir is not None:
-            path = resolve(name)
-            settings = {"model": str(path), "sha256": sha256_file(path), "sampler": model._sampler_settings()}
-            folder = resume_dir / f"{Path(name).stem}-{settings['sha256'][:12]}-seed{seed}"
+            settings = resumable_settings(model, resolve(name))
+            folder = resume_dir / f"{Path(name).stem}-{settings_key(settings)}-seed{seed}"
             result = evaluate_resumable(model, task, episodes, n_envs, seed, folder, settings, name=str(name))
         else:
             result = evaluate(model, task, episodes, n_envs, seed, deterministic, name=str(name), progress=progress)

@@ -30,7 +30,6 @@ from __future__ import annotations
 
 import concurrent.futures
 import csv
-import hashlib
 import json
 import math
 import multiprocessing
@@ -50,14 +49,21 @@ from habi_zoo.algos.hyperparams import check_keys, load_hyperparams
 from habi_zoo.common.checkpoint import CheckpointError, read_header, same_contents
 from habi_zoo.data.tasks import get_task
 from habi_zoo.datagen.by_task import ensure_dataset
-from habi_zoo.evaluation import EVAL_VARIANTS, evaluate, evaluate_resumable, evaluation_row, registry_results
+from habi_zoo.evaluation import (
+    EVAL_VARIANTS,
+    evaluate,
+    evaluate_resumable,
+    evaluation_row,
+    registry_results,
+    resumable_settings,
+    settings_key,
+)
 from habi_zoo.registry import (
     RegistryError,
     bundle,
     load_registry,
     read_eval_record,
     resolve,
-    sha256_file,
     write_eval_record,
     zoo_folder,
 )
@@ -331,10 +337,9 @@ def _evaluate(
     """Episodes 0..episodes-1 of the model under ``rule``, in blocks that survive a kill."""
     model = load_model(str(model_path), **rule)
     n_envs = min(run.eval_envs, episodes)
-    settings = {"model": str(model_path), "sha256": sha256_file(model_path), "sampler": model._sampler_settings()}
+    settings = resumable_settings(model, model_path)
     # one folder per file and decision rule: the rules of a curve point share the file
-    key = hashlib.sha256(json.dumps(settings, sort_keys=True, default=str).encode()).hexdigest()[:12]
-    folder = campaign.log_folder / "evals" / f"{run.name}-{key}-{episodes}"
+    folder = campaign.log_folder / "evals" / f"{run.name}-{settings_key(settings)}-{episodes}"
     result = evaluate_resumable(model, run.task, episodes, n_envs, 0, folder, settings, name=str(model_path))
     return evaluation_row(model, result, seed=0, n_envs=n_envs, deterministic=True)
 

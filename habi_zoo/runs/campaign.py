@@ -400,7 +400,7 @@ def advance(campaign: Campaign, run: CampaignRun, report: Callable[[str], None] 
         finished: dict[str, Any] = json.loads(outcome_path(campaign, run).read_text())
         return finished
     step, seconds = _current_step(campaign, run), 0.0
-    elsewhere = _ended_elsewhere(campaign, run, step)
+    elsewhere = _ended_elsewhere(campaign, run, step) or _met_by_bundled(campaign, run, step)
     if elsewhere is not None:
         report(f"{run.name}: {elsewhere['reason']}: not trained or evaluated again")
         _write_outcome(campaign, run, elsewhere)
@@ -461,14 +461,19 @@ def _supersede_lost_points(campaign: Campaign, run: CampaignRun, step: int, repo
     )
 
 
+def _trained_here(campaign: Campaign, run: CampaignRun) -> bool:
+    """Whether this log folder holds a run folder or a final candidate of ``run``."""
+    traces = (campaign.log_folder / "candidates").glob(f"{run.name}-step*.zip")
+    return bool(run_dirs(campaign.log_folder, run.algo, run.task)) or next(traces, None) is not None
+
+
 def _ended_elsewhere(campaign: Campaign, run: CampaignRun, step: int) -> dict[str, Any] | None:
     """The outcome of a run that the committed curve shows ended on another machine: no trace of it
     in this log folder (no run folder, no final candidate), and the stop rules holding at the curve's
     last point, at or beyond ``step`` (the bundled checkpoint's). Its final weights and bundling
     decision stayed with the machine that trained it (whatever it bundled is in the registry), so
     training on from the bundled file, or finishing it again, would repeat that work."""
-    traces = (campaign.log_folder / "candidates").glob(f"{run.name}-step*.zip")
-    if run_dirs(campaign.log_folder, run.algo, run.task) or next(traces, None) is not None:
+    if _trained_here(campaign, run):
         return None
     points = read_curve(curve_path(campaign, run))
     last = max((p["step"] for p in points), default=0)
@@ -477,6 +482,23 @@ def _ended_elsewhere(campaign: Campaign, run: CampaignRun, step: int) -> dict[st
         return None
     reason = f"ended on another machine at step {last} ({reason}); this one holds step {step}"
     return {"run": asdict(run), "step": last, "reason": reason, "bundled": False, "ended_elsewhere": True}
+
+
+def _met_by_bundled(campaign: Campaign, run: CampaignRun, step: int) -> dict[str, Any] | None:
+    """The outcome of a run whose bundled file (at ``step``) already meets the target over at least
+    the run's final evaluation's episodes (its registry results), before any machine trained it in
+    this campaign (no run folder, final candidate or curve point): generating its dataset and
+    training on would only meet a met target again. The bundled habit is left as it is."""
+    if run.target is None or _bundled_start(run) is None or read_curve(curve_path(campaign, run)):
+        return None
+    if _trained_here(campaign, run):
+        return None
+    row = _bundled_row(run.name)
+    score, episodes = row.get("normalized_score"), int(row.get("episodes") or 0)
+    if score is None or float(score) < run.target or episodes < run.final_episodes:
+        return None
+    reason = f"target {run.target:g} met by the bundled file ({float(score):.1f}, {episodes} episodes, step {step})"
+    return {"run": asdict(run), "step": step, "reason": reason, "bundled": False, "met_by_bundled": True}
 
 
 def beats(candidate: dict[str, Any], incumbent: dict[str, Any] | None, margin_se: float = BUNDLE_MARGIN_SE) -> bool:
@@ -659,7 +681,7 @@ def run_status(campaign: Campaign, run: CampaignRun) -> dict[str, Any]:
     train_seconds = sum(float(p.get("train_seconds") or 0.0) for p in points)
     reason = stop_reason(run, [p for p in points if p["step"] <= steps], steps) if curve else None
     if outcome is None:
-        outcome = _ended_elsewhere(campaign, run, steps)
+        outcome = _ended_elsewhere(campaign, run, steps) or _met_by_bundled(campaign, run, steps)
         steps = outcome["step"] if outcome is not None else steps
     if outcome is not None:
         state = f"done: {outcome['reason']}" + (" (bundled)" if outcome.get("bundled") else "")

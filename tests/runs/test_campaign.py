@@ -250,6 +250,36 @@ def test_a_run_its_committed_curve_shows_ended_elsewhere_is_not_trained_or_finis
     assert registry.read_text() == before
 
 
+def test_a_run_whose_bundled_file_meets_its_target_is_done_without_its_dataset(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from habi_zoo.runs import campaign as campaigns
+
+    registry = _registry(tmp_path, monkeypatch, bundled_score=50.0)
+    entries = load_registry(registry)
+    entries["dql-maze2d-umaze"].results = {"normalized_score": 50.0, "normalized_score_se": 1.0, "episodes": 4}
+    save_registry(entries, registry)
+
+    def no_dataset(task: str, progress: bool = False) -> str:
+        raise AssertionError(f"the run needed its dataset ({task}): it was about to train or evaluate")
+
+    monkeypatch.setattr(campaigns, "ensure_dataset", no_dataset)
+    campaign = load_campaign(_spec(tmp_path, target=40), curves_dir=tmp_path / "zoo" / "curves")
+    [run] = campaign.runs
+    status = campaigns.run_status(campaign, run)
+    assert status["state"] == f"done: target 40 met by the bundled file (50.0, 4 episodes, step {BUNDLED_STEPS})"
+    outcome = campaigns.advance(campaign, run, [].append)
+    assert outcome["met_by_bundled"] and outcome["step"] == BUNDLED_STEPS and not outcome["bundled"]
+    assert not (campaign.log_folder / "dql").exists() and not read_curve(campaigns.curve_path(campaign, run))
+
+    for unmet in ({"target": 60}, {"target": 40, "final_episodes": 10}):  # above the score; more episodes asked
+        folder = tmp_path / f"unmet{len(unmet)}"
+        folder.mkdir()
+        campaign = load_campaign(_spec(folder, **unmet), curves_dir=folder / "zoo" / "curves")
+        with pytest.raises(AssertionError, match="needed its dataset"):
+            campaigns.advance(campaign, campaign.runs[0], [].append)
+
+
 def test_curve_points_of_weights_this_machine_lacks_are_superseded_when_the_run_trains_them_again(
     umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

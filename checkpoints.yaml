@@ -1204,8 +1204,9 @@ checkpoints:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/pointmaze/large-v2
-      note: CPU budget, habitized from the bundled dv-maze2d-large (20,000 labeled states, 20 teacher candidates each); evaluated
-        with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/large-v2 references
+      note: CPU budget, habitized from the 20,000-step dv-maze2d-large (10.2; bundled before the 40,000-step one) with 20,000
+        labeled states, 20 teacher candidates each; evaluated with habi-zoo eval --episodes 100 --n-envs 10 on habi-zoo/pointmaze/large-v2
+        references
   hi-dql-maze2d-large:
     algo: hi
     task: maze2d-large
@@ -1336,26 +1337,26 @@ checkpoints:
     dataset_id: habi-zoo/hopper/medium-replay-v0
     teacher: dql-hopper-medium-replay
     file: hi-hopper-medium-replay.zip
-    sha256: 8cb01c886a706dc8e3001cddc601b29ce6278b73b45b98ba68b79d16074815bf
+    sha256: c3d4eb8c43dfd7b96b6fb3507ff584482fdf86583075a05e26aae6f8c020aab5
     bundled_path: zoo/hi-hopper-medium-replay.zip
     budget:
-      gradient_steps: 20000
+      gradient_steps: 40000
       paper_gradient_steps: 1000000
       profile: cpu
       machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
       teacher: dql-hopper-medium-replay
-      train_wall_time_s: 878.1
+      train_wall_time_s: 2003.8
     results:
-      normalized_score: 37.278
-      normalized_score_se: 0.516
-      paper_score: 37.278
-      paper_score_se: 0.516
+      normalized_score: 79.4
+      normalized_score_se: 2.427
+      paper_score: 79.4
+      paper_score_se: 2.427
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 1192.98
-      return_se: 16.789
+      mean_return: 2563.851
+      return_se: 78.999
       success_rate: null
       episodes: 100
-      decisions_per_second: 10062.8
+      decisions_per_second: 9451.6
       seed: 0
       n_envs: 10
       deterministic: true

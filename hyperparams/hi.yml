@@ -35,8 +35,9 @@ maze2d-umaze: &dv_taught
 # paper; 9,000 more DV labels): the dataset's planner picked a new goal on arrival, so without them
 # the habit of the 40k-step DV never learns to stop at the goal (46.0 against its teacher's 111.4;
 # with them 107.0, docs/results.md). maze2d-large takes the same rounds, chosen because its data
-# show even fewer states at rest near their goal (benchmarks/maze2d_arrivals.py), not measured
-# there yet; umaze's habit keeps up without them (95.9 against 100.9).
+# show even fewer states at rest near their goal (benchmarks/maze2d_arrivals.py); with the 40k-step
+# large DV (43.5) they gave 23.0, short of its teacher; umaze's habit keeps up without them (95.9
+# against 100.9).
 maze2d-medium: &dv_taught_visiting
   teacher_algo: dv
   label_stored: 20
@@ -68,7 +69,9 @@ halfcheetah-medium: &dql_taught_locomotion
 # hopper-medium adds the teacher's labels of the habit's own states (visit_rounds, not in the paper):
 # a hopper habit of dataset labels alone falls (23.1 against its teacher's 65.5; all 999,000 states
 # 23.5), with 19 rounds of 20 episodes and 40k steps it scores 54.9 (docs/results.md).
-hopper-medium:
+# hopper-medium-replay takes the same rounds: its habit of dataset labels alone scored 37.3 against
+# its teacher's 99.2.
+hopper-medium: &dql_taught_hopper
   cpu:
     n_timesteps: 40000
     beta_learning_rate: 0.02
@@ -76,7 +79,7 @@ hopper-medium:
     visit_rounds: 19
     visit_every: 2000
     visit_episodes: 20
-hopper-medium-replay: *dql_taught_locomotion
+hopper-medium-replay: *dql_taught_hopper
 hopper-medium-expert: *dql_taught_locomotion
 halfcheetah-medium-replay: *dql_taught_locomotion
 halfcheetah-medium-expert: *dql_taught_locomotion

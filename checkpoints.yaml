@@ -1346,6 +1346,13 @@ checkpoints:
       machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
       teacher: dql-hopper-medium-replay
       train_wall_time_s: 2003.8
+      hyperparameters:
+        beta_learning_rate: 0.02
+        label_stored: 10
+        max_states: 100000
+        visit_episodes: 20
+        visit_every: 2000
+        visit_rounds: 19
     results:
       normalized_score: 79.4
       normalized_score_se: 2.427
@@ -1546,6 +1553,10 @@ checkpoints:
       machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
       teacher: dql-walker2d-medium
       train_wall_time_s: 907.6
+      hyperparameters:
+        beta_learning_rate: 0.02
+        label_stored: 10
+        max_states: 100000
     results:
       normalized_score: 81.148
       normalized_score_se: 0.779

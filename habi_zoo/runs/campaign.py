@@ -620,6 +620,13 @@ def _budget(algo: str, task: str, steps: int, profile: str) -> dict[str, Any]:
     return {"gradient_steps": steps, "paper_gradient_steps": paper, "profile": profile, "machine": machine()}
 
 
+def _recipe(algo: str, hyperparameters: dict[str, Any]) -> dict[str, Any]:
+    """The hyperparameters of a trained model that differ from its algorithm's defaults: what its
+    profile and overrides chose (hi.yml's task recipe, the campaign's habit settings)."""
+    defaults = asdict(algorithm_class(algo).config_class())
+    return {k: v for k, v in hyperparameters.items() if k not in defaults or defaults[k] != v}
+
+
 def habit_entry(run: CampaignRun) -> str:
     """The registry name of the habit of ``run``'s teacher (``hi-hopper-medium``, ``hi-dql-maze2d-umaze``)."""
     names = [n for n, e in load_registry().items() if e.algo == "hi" and e.task == run.task and e.teacher == run.name]
@@ -656,9 +663,9 @@ def habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None]
     entry = load_registry()[name]
     bundled = beats(row, entry.results if entry.status == "bundled" else None)
     if bundled:
-        budget = _budget("hi", run.task, read_header(final).num_timesteps, "cpu") | {"teacher": run.name}
-        if habit.get("hyperparameters"):
-            budget["hyperparameters"] = dict(habit["hyperparameters"])  # the recipe beside hi.yml's
+        header = read_header(final)
+        budget = _budget("hi", run.task, header.num_timesteps, "cpu") | {"teacher": run.name}
+        budget["hyperparameters"] = _recipe("hi", header.hyperparameters)
         budget["train_wall_time_s"] = round(seconds, 1)  # labeling included
         bundle_for_inference(name, final, registry_results(row), budget)
         _write_eval_records(campaign, run, name, resolve(name), row, report)

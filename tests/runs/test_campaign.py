@@ -323,7 +323,8 @@ def test_habit_trains_from_the_bundled_teacher_and_bundles_a_better_habit(
     entry = load_registry(registry)["hi-dql-maze2d-umaze"]
     assert entry.sha256 == sha256_file(tmp_path / "zoo" / "hi-dql-maze2d-umaze.zip")  # beside the copy
     assert entry.budget is not None and entry.budget["teacher"] == "dql-maze2d-umaze"
-    assert entry.budget["hyperparameters"] == habit["hyperparameters"]  # the recipe, beside the file
+    recipe = entry.budget["hyperparameters"]  # beside the file: the campaign's settings over hi.yml's profile
+    assert habit["hyperparameters"].items() <= recipe.items() and recipe["beta_learning_rate"] == 0.02
     assert HI.load(tmp_path / "zoo" / "hi-dql-maze2d-umaze.zip").num_timesteps == 20
     [main] = json.loads((tmp_path / "zoo" / "evals" / "hi-dql-maze2d-umaze.json").read_text())
     assert main["normalized_score"] == pytest.approx(entry.results["normalized_score"], abs=1e-3)

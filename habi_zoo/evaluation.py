@@ -319,7 +319,7 @@ def episode_blocks(episodes: int, n_blocks: int) -> list[tuple[int, int]]:
     return blocks
 
 
-def resumable_settings(model: Any, path: Path) -> dict[str, Any]:
+def resumable_settings(model: OfflineAlgorithm, path: Path) -> dict[str, Any]:
     """What the blocks of a resumable evaluation depend on besides task and seed: the model file,
     its sha256 and the sampler settings it plays with."""
     return {"model": str(path), "sha256": sha256_file(path), "sampler": model._sampler_settings()}

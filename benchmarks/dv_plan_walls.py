@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from typing import Any
 
 import numpy as np
 
@@ -23,20 +24,20 @@ from habi_zoo.datagen.pointmaze import maze_of
 from habi_zoo.envs import make_env
 
 
-def wall_tokens(maze: object, xy: np.ndarray, depth: float) -> np.ndarray:
+def wall_tokens(maze: Any, xy: np.ndarray, depth: float) -> np.ndarray:
     """Tokens of plans (..., 2) lying more than ``depth`` inside the walls (farther than that from
     every free cell's square): a bool array (...). The margin forgives a token a sampler placed a
     little past a corridor's edge, which the point can still follow."""
-    grid = maze.maze_map  # type: ignore[attr-defined]
+    grid = maze.maze_map
     free = [(r, c) for r in range(len(grid)) for c in range(len(grid[0])) if grid[r][c] != 1]
-    centres = np.array([maze.cell_rowcol_to_xy(np.array(cell)) for cell in free])  # type: ignore[attr-defined]
-    half = float(maze.maze_size_scaling) / 2  # type: ignore[attr-defined]
+    centres = np.array([maze.cell_rowcol_to_xy(np.array(cell)) for cell in free])
+    half = float(maze.maze_size_scaling) / 2
     points = xy.reshape(-1, 1, 2)
     outside = np.maximum(np.abs(points - centres[None]) - half, 0.0)  # (P, cells, 2)
     return (np.linalg.norm(outside, axis=2).min(axis=1) > depth).reshape(xy.shape[:-1])
 
 
-def measure(name: str, seeds: int, plans: int, windows: int, depth: float) -> dict[str, object]:
+def measure(name: str, seeds: int, plans: int, windows: int, depth: float) -> dict[str, Any]:
     model = load_model(name)
     task = model.task_name
     env = make_env(task)
@@ -83,12 +84,12 @@ def main() -> None:
     result = measure(args.model, args.seeds, args.plans, args.windows, args.depth)
     print("| seed | start x | plan tokens in walls | chosen plan's tokens in walls |")
     print("|---|---|---|---|")
-    for row in result["starts"]:  # type: ignore[attr-defined]
+    for row in result["starts"]:
         print(
             f"| {row['seed']} | {row['start_x']} | {100 * row['wall_token_share']:.0f}% "
             f"| {row['chosen_wall_tokens']} of {result['tokens_per_plan']} |"
         )
-    print(f"dataset windows: {100 * float(result['dataset_wall_token_share']):.1f}% of tokens in walls")  # type: ignore[arg-type]
+    print(f"dataset windows: {100 * float(result['dataset_wall_token_share']):.1f}% of tokens in walls")
     if args.out:
         with open(args.out, "w") as f:
             json.dump(result, f, indent=2)

@@ -489,9 +489,8 @@ def _met_by_bundled(campaign: Campaign, run: CampaignRun, step: int) -> dict[str
     the run's final evaluation's episodes (its registry results), before any machine trained it in
     this campaign (no run folder, final candidate or curve point): generating its dataset and
     training on would only meet a met target again. The bundled habit is left as it is."""
-    if run.target is None or _bundled_start(run) is None or read_curve(curve_path(campaign, run)):
-        return None
-    if _trained_here(campaign, run):
+    untrained = not read_curve(curve_path(campaign, run)) and not _trained_here(campaign, run)
+    if run.target is None or _bundled_start(run) is None or not untrained:
         return None
     row = _bundled_row(run.name)
     score, episodes = row.get("normalized_score"), int(row.get("episodes") or 0)

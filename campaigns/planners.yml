@@ -40,6 +40,10 @@ runs:
     <<: *dql_maze
     task: kitchen-partial-scripted
     target: 50
+    rules:  # on the kitchen the critic's argmax picks its mistakes: one EMA sample scored 25.0 to 0.0 at 55,000 steps
+      ema-argmax: {inference_actor: ema, selection: argmax}
+      online-softmax: {inference_actor: online, selection: softmax}
+      ema-single: {inference_actor: ema, n_candidates: 1}
     habit:  # the kitchen DQL teachers are 3x256
       n_timesteps: 20000
       hyperparameters: {<<: *dql_habit, latent_dim: 256, hidden_size: 256}

@@ -224,8 +224,9 @@ def read_curve(path: Path) -> list[dict[str, Any]]:
 
 
 def append_point(path: Path, point: dict[str, Any]) -> None:
-    """Add one point, rewriting the file atomically so a kill never leaves half a line."""
-    write_curve(path, [*read_curve(path), point])
+    """Add one point after the others of its step (the curve stays in step order), rewriting the
+    file atomically so a kill never leaves half a line."""
+    write_curve(path, sorted([*read_curve(path), point], key=lambda p: int(p["step"])))
 
 
 def superseded_path(path: Path) -> Path:
@@ -366,12 +367,18 @@ def _write_eval_records(
 
 
 def _record_point(
-    campaign: Campaign, run: CampaignRun, step: int, seconds: float, report: Callable[[str], None]
+    campaign: Campaign,
+    run: CampaignRun,
+    step: int,
+    seconds: float,
+    report: Callable[[str], None],
+    model_path: Path | None = None,
 ) -> None:
-    """Evaluate the run's current weights under each rule not yet on the curve at ``step``."""
+    """Evaluate the weights of ``step`` (``model_path``, default the run's current weights) under
+    each rule not yet on the curve at ``step``; the curve stays in step order."""
     path = curve_path(campaign, run)
     done = {p["rule"] for p in read_curve(path) if p["step"] == step}
-    model_path = _current_model(campaign, run)
+    model_path = model_path or _current_model(campaign, run)
     assert model_path is not None
     for rule_name, rule in run.rules.items():
         if rule_name in done:
@@ -387,6 +394,32 @@ def _record_point(
         append_point(path, point)
         seconds = 0.0  # a segment's training time is counted once, on its first rule
         report(f"{run.name} step {step} [{rule_name}]: {row.get('normalized_score', float('nan')):.1f}")
+
+
+def _weights_at(campaign: Campaign, run: CampaignRun, step: int) -> Path | None:
+    """The file of the weights the curve measured at ``step``, if still here: the run folder's
+    kept checkpoint of that step, or the bundled file when it stands at that step."""
+    runs = run_dirs(campaign.log_folder, run.algo, run.task)
+    kept = runs[-1] / "checkpoints" / f"step_{step}.zip" if runs else None
+    if kept is not None and kept.is_file():
+        return kept
+    start = _bundled_start(run)
+    bundled = resolve(start) if start is not None else None
+    return bundled if bundled is not None and load_model(str(bundled)).num_timesteps == step else None
+
+
+def _evaluate_new_rules(campaign: Campaign, run: CampaignRun, step: int, report: Callable[[str], None]) -> None:
+    """The curve's points before ``step`` under the rules added to the run since they were
+    measured, where their weights are still here (kept checkpoints, the bundled start)."""
+    points = read_curve(curve_path(campaign, run))
+    for earlier in sorted({p["step"] for p in points if p["step"] < step}):
+        if set(run.rules) <= {p["rule"] for p in points if p["step"] == earlier}:
+            continue
+        weights = _weights_at(campaign, run, earlier)
+        if weights is None:
+            report(f"{run.name} step {earlier}: its weights are gone; the new rules start at later points")
+            continue
+        _record_point(campaign, run, earlier, 0.0, report, model_path=weights)
 
 
 def advance(campaign: Campaign, run: CampaignRun, report: Callable[[str], None] = print) -> dict[str, Any]:
@@ -408,6 +441,7 @@ def advance(campaign: Campaign, run: CampaignRun, report: Callable[[str], None] 
     _supersede_lost_points(campaign, run, step, report)
     dataset_id = ensure_dataset(run.task, progress=False)
     report(f"{run.name}: step {step}, data {dataset_id}")
+    _evaluate_new_rules(campaign, run, step, report)
     while True:
         # the start (the curve's first point, before any training) and the curve's steps; not a
         # resume point a killed segment left between them

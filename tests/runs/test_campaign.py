@@ -303,6 +303,46 @@ def test_curve_points_of_weights_this_machine_lacks_are_superseded_when_the_run_
     assert (moved["step"], moved["normalized_score"]) == (BUNDLED_STEPS + 20, 99.0)
 
 
+class _Killed(Exception):
+    """The process ending mid-run, in-process."""
+
+
+def test_a_rule_added_to_a_run_is_evaluated_on_its_earlier_points_from_their_kept_weights(
+    umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from habi_zoo.runs import campaign as campaigns
+
+    _registry(tmp_path, monkeypatch, bundled_score=1000.0)  # nothing is bundled
+    campaign = load_campaign(_spec(tmp_path, step_cap=BUNDLED_STEPS + 40), curves_dir=tmp_path / "zoo" / "curves")
+    [run] = campaign.runs
+    train_to = campaigns._train_to
+    segments: list[int] = []
+
+    def killed_in_the_second_segment(*args: Any) -> Path:
+        segments.append(args[2])
+        if len(segments) == 2:
+            raise _Killed
+        return train_to(*args)
+
+    monkeypatch.setattr(campaigns, "_train_to", killed_in_the_second_segment)
+    with pytest.raises(_Killed):
+        campaigns.advance(campaign, run, [].append)
+    monkeypatch.setattr(campaigns, "_train_to", train_to)
+    path = campaigns.curve_path(campaign, run)
+    assert [(p["step"], p["rule"]) for p in read_curve(path)] == [
+        (BUNDLED_STEPS, "default"),
+        (BUNDLED_STEPS + 20, "default"),
+    ]
+
+    widened = dataclasses.replace(run, rules={"default": {}, "one": {"n_candidates": 1}})
+    reports: list[str] = []
+    campaigns.advance(campaign, widened, reports.append)
+    steps = [BUNDLED_STEPS, BUNDLED_STEPS + 20, BUNDLED_STEPS + 40]
+    # the bundled start and the kept checkpoint measured under the new rule, in step order
+    assert [(p["step"], p["rule"]) for p in read_curve(path)] == [(s, r) for s in steps for r in ("default", "one")]
+    assert not any("weights are gone" in line for line in reports), reports
+
+
 def test_habit_trains_from_the_bundled_teacher_and_bundles_a_better_habit(
     umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

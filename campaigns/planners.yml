@@ -44,7 +44,7 @@ runs:
       ema-argmax: {inference_actor: ema, selection: argmax}
       online-softmax: {inference_actor: online, selection: softmax}
       ema-single: {inference_actor: ema, n_candidates: 1}
-    habit:  # the kitchen DQL teachers are 3x256
+    habit:  # the kitchen DQL teachers are 3x256; labels follow the one-sample rule (no argmax over candidates)
       n_timesteps: 20000
-      hyperparameters: {<<: *dql_habit, latent_dim: 256, hidden_size: 256}
+      hyperparameters: {<<: *dql_habit, label_candidates: 1, label_stored: 1, latent_dim: 256, hidden_size: 256}
   - {<<: *dql_kitchen, task: kitchen-mixed-scripted}

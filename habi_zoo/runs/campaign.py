@@ -587,6 +587,7 @@ def _bundle_if_better(
         outcome["bundled"] = False
         return outcome
     budget = _budget(run.algo, run.task, step, "cpu") | {"rule": rule_name}
+    budget["hyperparameters"] = _recipe(run.algo, read_header(candidate_file).hyperparameters)
     budget["campaign_train_seconds"] = round(sum(float(p.get("train_seconds") or 0.0) for p in points_all), 1)
     bundle(run.name, candidate_file, registry_results(row), budget)  # already inference-only
     _write_eval_records(campaign, run, run.name, resolve(run.name), row, report)

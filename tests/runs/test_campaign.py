@@ -102,6 +102,7 @@ def test_a_killed_campaign_restarts_where_it_stopped_and_bundles_a_better_checkp
     best = max(trained[1:])[1]  # the run's best point (the start is the bundled file's)
     assert entry.budget is not None and entry.budget["gradient_steps"] == best
     assert entry.budget["paper_gradient_steps"] == 1_000_000 and entry.budget["campaign_train_seconds"] > 0
+    assert entry.budget["hyperparameters"]["hidden_sizes"] == [128, 128, 128]  # the maze CPU profile, recorded
     assert entry.results is not None and entry.results["episodes"] == 4
     [main] = json.loads((evals / "dql-maze2d-umaze.json").read_text())
     assert (main["name"], main["episodes"]) == ("dql-maze2d-umaze", 4)

@@ -144,6 +144,7 @@ checkpoints:
       machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
       rule: ema-argmax
       campaign_train_seconds: 5982.3
+      hyperparameters: {}
     results:
       normalized_score: 65.513
       normalized_score_se: 1.583
@@ -180,6 +181,8 @@ checkpoints:
       machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
       rule: ema-argmax
       campaign_train_seconds: 3833.2
+      hyperparameters:
+        grad_norm: 4.0
     results:
       normalized_score: 99.204
       normalized_score_se: 0.512
@@ -386,6 +389,8 @@ checkpoints:
       machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
       rule: ema-argmax
       campaign_train_seconds: 2709.1
+      hyperparameters:
+        grad_norm: 1.0
     results:
       normalized_score: 77.507
       normalized_score_se: 1.295
@@ -695,6 +700,11 @@ checkpoints:
       machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
       rule: default
       campaign_train_seconds: 5226.3
+      hyperparameters:
+        batch_size: 64
+        d_model: 128
+        ema_decay: 0.999
+        ema_start: 500
     results:
       normalized_score: 111.412
       normalized_score_se: 3.172
@@ -729,6 +739,11 @@ checkpoints:
       machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
       rule: default
       campaign_train_seconds: 12440.1
+      hyperparameters:
+        batch_size: 64
+        d_model: 128
+        ema_decay: 0.999
+        ema_start: 500
     results:
       normalized_score: 43.5
       normalized_score_se: 6.248

@@ -5,7 +5,8 @@
 Every rule plays the same episodes (seeds seed..seed+N-1, each with its own noise stream), so the
 differences are the rules'. The rules are the 2 x 2 of ``inference_actor`` (ema | online) and
 ``selection`` (argmax | softmax over the target critic's min-Q, temperature 1), with the model's
-candidates; the published Diffusion-QL rule is online + softmax.
+candidates, and one EMA sample with no choice at all (``ema-single``, the kitchen campaign's best);
+the published Diffusion-QL rule is online + softmax.
 
 ``--apply`` makes each bundled checkpoint's best measured rule its default: the zip in zoo/ is
 saved again with those inference settings (weights unchanged) and re-registered, budget and
@@ -28,6 +29,7 @@ RULES = {
     "ema-softmax": {"inference_actor": "ema", "selection": "softmax"},
     "online-argmax": {"inference_actor": "online", "selection": "argmax"},
     "online-softmax": {"inference_actor": "online", "selection": "softmax"},
+    "ema-single": {"inference_actor": "ema", "n_candidates": 1},
 }
 
 

@@ -70,7 +70,7 @@ halfcheetah-medium: &dql_taught_locomotion
 # a hopper habit of dataset labels alone falls (23.1 against its teacher's 65.5; all 999,000 states
 # 23.5), with 19 rounds of 20 episodes and 40k steps it scores 54.9 (docs/results.md).
 # hopper-medium-replay takes the same rounds: its habit of dataset labels alone scored 37.3 against
-# its teacher's 99.2.
+# its teacher's 99.2 (79.4 with the rounds). hopper-medium-expert takes them on that evidence.
 hopper-medium: &dql_taught_hopper
   cpu:
     n_timesteps: 40000
@@ -80,7 +80,7 @@ hopper-medium: &dql_taught_hopper
     visit_every: 2000
     visit_episodes: 20
 hopper-medium-replay: *dql_taught_hopper
-hopper-medium-expert: *dql_taught_locomotion
+hopper-medium-expert: *dql_taught_hopper
 halfcheetah-medium-replay: *dql_taught_locomotion
 halfcheetah-medium-expert: *dql_taught_locomotion
 walker2d-medium: *dql_taught_locomotion

@@ -418,32 +418,26 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/walker2d/medium-replay-v0
     file: dql-walker2d-medium-replay.zip
-    sha256: d1ff9386b7f2958af3aeecd5d781d12d9ef0623435e08bbe66a88d06a0c31867
+    sha256: 7c461d7697a909d6b634d4f3e67687319c4fc517c59cf6f0c00709a2bee50f34
     bundled_path: zoo/dql-walker2d-medium-replay.zip
     budget:
-      gradient_steps: 15000
+      gradient_steps: 100000
       paper_gradient_steps: 2000000
       profile: cpu
-      hidden_sizes:
-      - 256
-      - 256
-      - 256
-      batch_size: 256
-      eta: 1.0
-      seed: 0
-      train_wall_time_s: 1092
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      rule: online-softmax
+      campaign_train_seconds: 6583.9
     results:
-      normalized_score: 12.365
-      normalized_score_se: 0.426
-      paper_score: 12.365
-      paper_score_se: 0.426
+      normalized_score: 77.273
+      normalized_score_se: 1.64
+      paper_score: 77.273
+      paper_score_se: 1.64
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 569.271
-      return_se: 19.578
+      mean_return: 3548.962
+      return_se: 75.265
       success_rate: null
       episodes: 100
-      decisions_per_second: 381.2
+      decisions_per_second: 480.5
       seed: 0
       n_envs: 10
       deterministic: true
@@ -452,10 +446,8 @@ checkpoints:
         n_candidates: 50
         selection: softmax
         temperature: 1.0
-        inference_actor: ema
+        inference_actor: online
       dataset_id: habi-zoo/walker2d/medium-replay-v0
-      note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
-        on habi-zoo's regenerated walker2d-medium-replay data (D4RL's procedure, not D4RL's files)
   dql-walker2d-medium-expert:
     algo: dql
     task: walker2d-medium-expert

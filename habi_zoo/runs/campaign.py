@@ -246,20 +246,38 @@ def write_curve(path: Path, rows: Sequence[dict[str, Any]]) -> None:
     os.replace(tmp, path)
 
 
+def measured(points: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+    """One point per (step, rule): the one over the most episodes (a final evaluation over a
+    curve point's), the later on a tie; in the curve's order."""
+    best: dict[tuple[int, str], dict[str, Any]] = {}
+    for p in points:
+        key = (p["step"], str(p["rule"]))
+        if key not in best or p["episodes"] >= best[key]["episodes"]:
+            best[key] = p
+    kept = {id(p) for p in best.values()}
+    return [p for p in points if id(p) in kept]
+
+
 def best_by_step(points: Sequence[dict[str, Any]]) -> list[tuple[int, float, str]]:
     """Per evaluated step, the best rule's score: (step, score, rule), in step order."""
     best: dict[int, tuple[float, str]] = {}
-    for p in points:
+    for p in measured(points):
         score = p["normalized_score"]
         if score is not None and (p["step"] not in best or score > best[p["step"]][0]):
             best[p["step"]] = (float(score), str(p["rule"]))
     return [(step, *best[step]) for step in sorted(best)]
 
 
+def reaches_target(run: CampaignRun, points: Sequence[dict[str, Any]]) -> bool:
+    """Whether the curve's last point (its best rule) is at or above the run's target."""
+    curve = best_by_step(points)
+    return run.target is not None and bool(curve) and curve[-1][1] >= run.target
+
+
 def stop_reason(run: CampaignRun, points: Sequence[dict[str, Any]], step: int) -> str | None:
     """Why the run stops at ``step`` given its curve, or None to train on."""
     curve = best_by_step(points)
-    if run.target is not None and curve and curve[-1][1] >= run.target:
+    if reaches_target(run, points):
         return f"target {run.target:g} reached ({curve[-1][1]:.1f} at step {curve[-1][0]})"
     if step >= run.step_cap:
         return f"step cap {run.step_cap} reached"
@@ -450,17 +468,45 @@ def advance(campaign: Campaign, run: CampaignRun, report: Callable[[str], None] 
         points = [p for p in read_curve(curve_path(campaign, run)) if p["step"] <= step]
         reason = stop_reason(run, points, step)
         if reason is not None:
-            break
+            report(f"{run.name}: stops at step {step}: {reason}")
+            outcome = _final_evaluation(campaign, run, step, reason, report)
+            if not _short_of_target(campaign, run, points, outcome, report):
+                break
+            continue
         started = time.perf_counter()
         _train_to(campaign, run, run.milestones(step)[0], report)
         seconds = time.perf_counter() - started
         for run_dir in run_dirs(campaign.log_folder, run.algo, run.task)[-1:]:
             drop_checkpoints(run_dir, keep=lambda k: k % run.eval_every == 0 or k == run.step_cap)
         step = _current_step(campaign, run)
-    report(f"{run.name}: stops at step {step}: {reason}")
-    outcome = _finish(campaign, run, step, reason, report)
+    if outcome["bundled"] and run.habit is not None:
+        outcome["habit"] = habitize(campaign, run, report)
     _write_outcome(campaign, run, outcome)
     return outcome
+
+
+def _short_of_target(
+    campaign: Campaign,
+    run: CampaignRun,
+    points: Sequence[dict[str, Any]],
+    outcome: dict[str, Any],
+    report: Callable[[str], None],
+) -> bool:
+    """Whether a run that stopped on its curve's target misses it over its final evaluation's
+    episodes, before its cap: that evaluation then joins the curve as its point's measure, and the
+    run trains on."""
+    row, step = outcome["final"], outcome["step"]
+    if not reaches_target(run, points) or outcome["stopped_at"] >= run.step_cap:
+        return False
+    score = row.get("normalized_score")
+    assert run.target is not None and score is not None
+    if float(score) >= run.target:
+        return False
+    point = {"step": step, "rule": outcome["rule"], "episodes": int(row["episodes"]), "train_seconds": 0.0}
+    point |= {k: row.get(k) for k in ("normalized_score", "normalized_score_se", "paper_score", "mean_return")}
+    append_point(curve_path(campaign, run), point | {"recorded": time.strftime("%Y-%m-%dT%H:%M:%S")})
+    report(f"{run.name}: {float(score):.1f} over {row['episodes']} episodes misses target {run.target:g}: trains on")
+    return True
 
 
 def outcome_path(campaign: Campaign, run: CampaignRun) -> Path:
@@ -568,7 +614,7 @@ def _bundle_if_better(
     its best rule, saved inference-only, evaluated on ``final_episodes`` and bundled when they beat
     the bundled checkpoint."""
     points_all = read_curve(curve_path(campaign, run))
-    points = [p for p in points_all if p["step"] == step]
+    points = [p for p in measured(points_all) if p["step"] == step]
     rule_name = max(points, key=lambda p: p["normalized_score"] or -math.inf)["rule"] if points else "default"
     model = load_model(str(checkpoint or _current_model(campaign, run)), **run.rules.get(rule_name, {}))
     candidate_file = campaign.log_folder / "candidates" / f"{run.name}-step{step}-{rule_name}.zip"
@@ -634,18 +680,15 @@ def bundle_latest(
     return outcome
 
 
-def _finish(
+def _final_evaluation(
     campaign: Campaign, run: CampaignRun, step: int, reason: str, report: Callable[[str], None]
 ) -> dict[str, Any]:
     """The final evaluation of the run's best curve point under its best rule, bundling when it
-    beats the bundled checkpoint, then the habit of a bundled teacher."""
+    beats the bundled checkpoint."""
     final_step, checkpoint = final_choice(campaign, run, step)
     if final_step != step:
         report(f"{run.name}: its best curve point is step {final_step}: the final evaluation takes that checkpoint")
-    outcome = {"reason": reason, "stopped_at": step, **_bundle_if_better(campaign, run, final_step, report, checkpoint)}
-    if outcome["bundled"] and run.habit is not None:
-        outcome["habit"] = habitize(campaign, run, report)
-    return outcome
+    return {"reason": reason, "stopped_at": step, **_bundle_if_better(campaign, run, final_step, report, checkpoint)}
 
 
 def _budget(algo: str, task: str, steps: int, profile: str) -> dict[str, Any]:
@@ -801,7 +844,7 @@ def plot_curves(campaign: Campaign, out: Path) -> list[Path]:
             continue
         fig, ax = plt.subplots(figsize=(5, 3.2))
         for rule in run.rules:
-            mine = [p for p in points if p["rule"] == rule and p["normalized_score"] is not None]
+            mine = [p for p in measured(points) if p["rule"] == rule and p["normalized_score"] is not None]
             if mine:
                 steps = [p["step"] for p in mine]
                 scores = [p["normalized_score"] for p in mine]

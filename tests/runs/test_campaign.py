@@ -344,6 +344,32 @@ def test_a_rule_added_to_a_run_is_evaluated_on_its_earlier_points_from_their_kep
     assert not any("weights are gone" in line for line in reports), reports
 
 
+def test_a_target_its_final_evaluation_misses_joins_the_curve_and_the_run_trains_on(
+    umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from habi_zoo.runs import campaign as campaigns
+
+    _registry(tmp_path, monkeypatch, bundled_score=1000.0)  # nothing is bundled
+    spec = _spec(tmp_path, step_cap=BUNDLED_STEPS + 40, target=80)
+    campaign = load_campaign(spec, curves_dir=tmp_path / "zoo" / "curves")
+    [run] = campaign.runs
+    finals = [50.0, 85.0]  # the final evaluations: short of the target, then above it
+
+    def scored(campaign: Any, model_path: Path, run: CampaignRun, rule: Any, episodes: int) -> dict[str, Any]:
+        score = finals.pop(0) if episodes == run.final_episodes else 90.0  # every curve point "reaches" 80
+        return {"episodes": episodes, "normalized_score": score, "normalized_score_se": 1.0, "mean_return": score}
+
+    monkeypatch.setattr(campaigns, "_evaluate", scored)
+    reports: list[str] = []
+    outcome = campaigns.advance(campaign, run, reports.append)
+    assert any("50.0 over 4 episodes misses target 80: trains on" in line for line in reports), reports
+    curve = [(p["step"], p["episodes"], p["normalized_score"]) for p in read_curve(campaigns.curve_path(campaign, run))]
+    assert curve == [(BUNDLED_STEPS, 2, 90.0), (BUNDLED_STEPS, 4, 50.0), (BUNDLED_STEPS + 20, 2, 90.0)]
+    assert campaigns.best_by_step(read_curve(campaigns.curve_path(campaign, run)))[0][1] == 50.0  # the longer measure
+    assert outcome["stopped_at"] == BUNDLED_STEPS + 20 and outcome["final"]["normalized_score"] == 85.0
+    assert outcome["reason"].startswith("target 80 reached") and not finals
+
+
 def test_habit_trains_from_the_bundled_teacher_and_bundles_a_better_habit(
     umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

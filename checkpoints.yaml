@@ -529,44 +529,36 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/kitchen/partial-scripted-v0
     file: dql-kitchen-partial-scripted.zip
-    sha256: 858f7f103fcee037684c7498efd86032b219014e29c9727195ac27a511f10ec8
+    sha256: fa3a7358545241d2b2ae00ab9d34c37a8ef56cf12dd45952eb2451baed16256f
     bundled_path: zoo/dql-kitchen-partial-scripted.zip
     budget:
-      gradient_steps: 15000
+      gradient_steps: 100000
       paper_gradient_steps: 1000000
       profile: cpu
-      hidden_sizes:
-      - 256
-      - 256
-      - 256
-      batch_size: 256
-      eta: 0.005
-      seed: 0
-      train_wall_time_s: 1041
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      rule: ema-single
+      campaign_train_seconds: 6619.3
     results:
-      normalized_score: 6.25
-      normalized_score_se: 1.083
-      paper_score: 6.25
-      paper_score_se: 1.083
+      normalized_score: 69.75
+      normalized_score_se: 3.713
+      paper_score: 69.75
+      paper_score_se: 3.713
       paper_metric: sub-tasks done x 25
-      mean_return: 0.25
-      return_se: 0.043
+      mean_return: 2.79
+      return_se: 0.149
       success_rate: null
       episodes: 100
-      decisions_per_second: 262.2
+      decisions_per_second: 2378.7
       seed: 0
       n_envs: 10
       deterministic: true
       noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
-        n_candidates: 50
+        n_candidates: 1
         selection: softmax
         temperature: 1.0
         inference_actor: ema
       dataset_id: habi-zoo/kitchen/partial-scripted-v0
-      note: CPU budget (1.5% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
-        on habi-zoo/kitchen/partial-scripted-v0 (scripted demonstrations, not D4RL's)
   dql-kitchen-mixed-scripted:
     algo: dql
     task: kitchen-mixed-scripted
@@ -1590,32 +1582,30 @@ checkpoints:
     dataset_id: habi-zoo/walker2d/medium-replay-v0
     teacher: dql-walker2d-medium-replay
     file: hi-walker2d-medium-replay.zip
-    sha256: 48ae875271f88fffa07b27eac759a7ae3d1943b3efdfefb01a781e1afaec1150
+    sha256: c1732deef4fe2c0a8edd3f6f14ef152dc6b4542a05327fe1ae36eb444a592215
     bundled_path: zoo/hi-walker2d-medium-replay.zip
     budget:
       gradient_steps: 20000
       paper_gradient_steps: 1000000
       profile: cpu
-      labeled_states: 100000
-      teacher_candidates: 50
-      stored_candidates: 10
-      latent_dim: 256
-      hidden_size: 256
-      seed: 0
-      train_wall_time_s: 431
-      labeling_wall_time_s: 184
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      teacher: dql-walker2d-medium-replay
+      hyperparameters:
+        beta_learning_rate: 0.02
+        label_stored: 10
+        max_states: 100000
+      train_wall_time_s: 905.5
     results:
-      normalized_score: 9.62
-      normalized_score_se: 0.402
-      paper_score: 9.62
-      paper_score_se: 0.402
+      normalized_score: 80.105
+      normalized_score_se: 1.507
+      paper_score: 80.105
+      paper_score_se: 1.507
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 443.264
-      return_se: 18.456
+      mean_return: 3678.999
+      return_se: 69.191
       success_rate: null
       episodes: 100
-      decisions_per_second: 5485.8
+      decisions_per_second: 11736.1
       seed: 0
       n_envs: 10
       deterministic: true
@@ -1624,8 +1614,6 @@ checkpoints:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/walker2d/medium-replay-v0
-      note: habitized from dql-walker2d-medium-replay; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval
-        --episodes 100 --n-envs 10 on habi-zoo's regenerated walker2d-medium-replay data
   hi-walker2d-medium-expert:
     algo: hi
     task: walker2d-medium-expert

@@ -1781,10 +1781,43 @@ checkpoints:
   hi-dql-kitchen-partial-scripted:
     algo: hi
     task: kitchen-partial-scripted
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/kitchen/partial-scripted-v0
     teacher: dql-kitchen-partial-scripted
-    reason: the habit of the DQL kitchen teacher is trained by campaigns/planners.yml once its teacher improves
+    file: hi-dql-kitchen-partial-scripted.zip
+    sha256: 4cc70ed9dae63d955a9eaa803320b7350cb4bbe9537c3d615212576867a28e04
+    bundled_path: zoo/hi-dql-kitchen-partial-scripted.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      teacher: dql-kitchen-partial-scripted
+      hyperparameters:
+        beta_learning_rate: 0.02
+        label_candidates: 1
+        label_stored: 1
+        max_states: 100000
+      train_wall_time_s: 530.6
+    results:
+      normalized_score: 35.25
+      normalized_score_se: 1.545
+      paper_score: 35.25
+      paper_score_se: 1.545
+      paper_metric: sub-tasks done x 25
+      mean_return: 1.41
+      return_se: 0.062
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 6388.8
+      seed: 0
+      n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/kitchen/partial-scripted-v0
   hi-dql-kitchen-mixed-scripted:
     algo: hi
     task: kitchen-mixed-scripted

@@ -19,7 +19,7 @@ import yaml
 from habi_zoo import DQL
 from habi_zoo.registry import load_registry, save_registry, sha256_file
 from habi_zoo.resources import checkpoints_file
-from habi_zoo.runs.campaign import CampaignRun, beats, load_campaign, read_curve, stop_reason
+from habi_zoo.runs.campaign import Campaign, CampaignRun, beats, load_campaign, read_curve, stop_reason
 
 BUNDLED_STEPS = 20000  # dql-maze2d-umaze, the bundled checkpoint the runs continue
 
@@ -47,6 +47,14 @@ def _registry(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, bundled_score: fl
     entries["dql-maze2d-umaze"].results = {"normalized_score": bundled_score, "normalized_score_se": 1.0}
     save_registry(entries, registry)
     return registry
+
+
+def _unbundling_run(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, **run: object) -> tuple[Campaign, CampaignRun]:
+    """A tiny campaign's one run, against a registry copy whose bundled file nothing beats."""
+    _registry(tmp_path, monkeypatch, bundled_score=1000.0)
+    campaign = load_campaign(_spec(tmp_path, **run), curves_dir=tmp_path / "zoo" / "curves")
+    [only] = campaign.runs
+    return campaign, only
 
 
 def _campaign(tmp_path: Path, spec: Path) -> subprocess.Popen[str]:
@@ -286,9 +294,7 @@ def test_curve_points_of_weights_this_machine_lacks_are_superseded_when_the_run_
 ) -> None:
     from habi_zoo.runs import campaign as campaigns
 
-    _registry(tmp_path, monkeypatch, bundled_score=1000.0)  # nothing is bundled
-    campaign = load_campaign(_spec(tmp_path, step_cap=BUNDLED_STEPS + 40), curves_dir=tmp_path / "zoo" / "curves")
-    [run] = campaign.runs
+    campaign, run = _unbundling_run(tmp_path, monkeypatch, step_cap=BUNDLED_STEPS + 40)
     path = campaigns.curve_path(campaign, run)
     lost = {"step": BUNDLED_STEPS + 20, "rule": "default", "episodes": 2, "normalized_score": 99.0}
     for point in ({**lost, "step": BUNDLED_STEPS, "normalized_score": 1.0}, lost):  # another machine's, unfinished
@@ -313,9 +319,7 @@ def test_a_rule_added_to_a_run_is_evaluated_on_its_earlier_points_from_their_kep
 ) -> None:
     from habi_zoo.runs import campaign as campaigns
 
-    _registry(tmp_path, monkeypatch, bundled_score=1000.0)  # nothing is bundled
-    campaign = load_campaign(_spec(tmp_path, step_cap=BUNDLED_STEPS + 40), curves_dir=tmp_path / "zoo" / "curves")
-    [run] = campaign.runs
+    campaign, run = _unbundling_run(tmp_path, monkeypatch, step_cap=BUNDLED_STEPS + 40)
     train_to = campaigns._train_to
     segments: list[int] = []
 
@@ -349,10 +353,7 @@ def test_a_target_its_final_evaluation_misses_joins_the_curve_and_the_run_trains
 ) -> None:
     from habi_zoo.runs import campaign as campaigns
 
-    _registry(tmp_path, monkeypatch, bundled_score=1000.0)  # nothing is bundled
-    spec = _spec(tmp_path, step_cap=BUNDLED_STEPS + 40, target=80)
-    campaign = load_campaign(spec, curves_dir=tmp_path / "zoo" / "curves")
-    [run] = campaign.runs
+    campaign, run = _unbundling_run(tmp_path, monkeypatch, step_cap=BUNDLED_STEPS + 40, target=80)
     finals = [50.0, 85.0]  # the final evaluations: short of the target, then above it
 
     def scored(campaign: Any, model_path: Path, run: CampaignRun, rule: Any, episodes: int) -> dict[str, Any]:

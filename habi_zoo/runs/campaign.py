@@ -494,18 +494,22 @@ def _short_of_target(
 ) -> bool:
     """Whether a run that stopped on its curve's target misses it over its final evaluation's
     episodes, before its cap: that evaluation then joins the curve as its point's measure, and the
-    run trains on."""
-    row, step = outcome["final"], outcome["step"]
+    run trains on. Once that measure is on the curve, the run is finished instead (the target is
+    then not met, and evaluating the same file again would not change it)."""
+    row, step, rule = outcome["final"], outcome["step"], outcome["rule"]
     if not reaches_target(run, points) or outcome["stopped_at"] >= run.step_cap:
         return False
-    score = row.get("normalized_score")
+    score, episodes = row.get("normalized_score"), int(row.get("episodes") or run.final_episodes)
     assert run.target is not None and score is not None
-    if float(score) >= run.target:
+    measures = read_curve(curve_path(campaign, run))
+    if float(score) >= run.target or any(
+        (p["step"], p["rule"]) == (step, rule) and p["episodes"] >= episodes for p in measures
+    ):
         return False
-    point = {"step": step, "rule": outcome["rule"], "episodes": int(row["episodes"]), "train_seconds": 0.0}
+    point = {"step": step, "rule": rule, "episodes": episodes, "train_seconds": 0.0}
     point |= {k: row.get(k) for k in ("normalized_score", "normalized_score_se", "paper_score", "mean_return")}
     append_point(curve_path(campaign, run), point | {"recorded": time.strftime("%Y-%m-%dT%H:%M:%S")})
-    report(f"{run.name}: {float(score):.1f} over {row['episodes']} episodes misses target {run.target:g}: trains on")
+    report(f"{run.name}: {float(score):.1f} over {episodes} episodes misses target {run.target:g}: trains on")
     return True
 
 

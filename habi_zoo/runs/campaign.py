@@ -860,7 +860,9 @@ def plot_curves(campaign: Campaign, out: Path) -> list[Path]:
             ax.axhline(run.target, color="green", linestyle=":", label=f"target {run.target:g}")
         ax.set_xlabel("gradient steps")
         ax.set_ylabel("normalized score")
-        ax.set_title(f"{run.name} ({points[-1]['episodes']} episodes a point)")
+        longer = sorted({p["episodes"] for p in measured(points)} - {run.eval_episodes})
+        also = f"; {', '.join(map(str, longer))} at final evaluations" if longer else ""
+        ax.set_title(f"{run.name}\n({run.eval_episodes} episodes a point{also})", fontsize=9)
         ax.legend(fontsize=7)
         fig.tight_layout()
         path = out / f"curve-{run.name}.png"

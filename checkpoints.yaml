@@ -418,35 +418,37 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/walker2d/medium-replay-v0
     file: dql-walker2d-medium-replay.zip
-    sha256: 7c461d7697a909d6b634d4f3e67687319c4fc517c59cf6f0c00709a2bee50f34
+    sha256: 2f084f4be8fe7767f0ca163961048f9e42c8cf1ee3b9bcc503ef9c2e4286ded4
     bundled_path: zoo/dql-walker2d-medium-replay.zip
     budget:
-      gradient_steps: 100000
+      gradient_steps: 150000
       paper_gradient_steps: 2000000
       profile: cpu
       machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
-      rule: online-softmax
-      campaign_train_seconds: 6583.9
+      rule: ema-argmax
+      hyperparameters:
+        grad_norm: 4.0
+      campaign_train_seconds: 12025.8
     results:
-      normalized_score: 77.273
-      normalized_score_se: 1.64
-      paper_score: 77.273
-      paper_score_se: 1.64
+      normalized_score: 83.447
+      normalized_score_se: 1.242
+      paper_score: 83.447
+      paper_score_se: 1.242
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 3548.962
-      return_se: 75.265
+      mean_return: 3832.409
+      return_se: 57.025
       success_rate: null
       episodes: 100
-      decisions_per_second: 480.5
+      decisions_per_second: 445.0
       seed: 0
       n_envs: 10
       deterministic: true
       noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
         n_candidates: 50
-        selection: softmax
+        selection: argmax
         temperature: 1.0
-        inference_actor: online
+        inference_actor: ema
       dataset_id: habi-zoo/walker2d/medium-replay-v0
   dql-walker2d-medium-expert:
     algo: dql

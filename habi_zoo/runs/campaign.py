@@ -384,6 +384,13 @@ def _write_eval_records(
         report(f"{name}{suffix}: {variant.get('normalized_score', float('nan')):.1f} (re-recorded)")
 
 
+def _curve_point(step: int, rule: str, row: dict[str, Any], episodes: int, seconds: float) -> dict[str, Any]:
+    """The curve's line for an evaluation row of ``step`` under ``rule``."""
+    point = {"step": step, "rule": rule, "episodes": episodes, "train_seconds": round(seconds, 1)}
+    point |= {k: row.get(k) for k in ("normalized_score", "normalized_score_se", "paper_score", "mean_return")}
+    return point | {"recorded": time.strftime("%Y-%m-%dT%H:%M:%S")}
+
+
 def _record_point(
     campaign: Campaign,
     run: CampaignRun,
@@ -406,10 +413,7 @@ def _record_point(
         except CheckpointError as exc:  # e.g. the online actor of an inference-only bundled file
             report(f"{run.name} step {step} [{rule_name}]: not evaluated: {exc}")
             continue
-        point = {"step": step, "rule": rule_name, "episodes": row["episodes"], "mean_return": row["mean_return"]}
-        point |= {k: row.get(k) for k in ("normalized_score", "normalized_score_se", "paper_score")}
-        point |= {"train_seconds": round(seconds, 1), "recorded": time.strftime("%Y-%m-%dT%H:%M:%S")}
-        append_point(path, point)
+        append_point(path, _curve_point(step, rule_name, row, int(row["episodes"]), seconds))
         seconds = 0.0  # a segment's training time is counted once, on its first rule
         report(f"{run.name} step {step} [{rule_name}]: {row.get('normalized_score', float('nan')):.1f}")
 
@@ -506,9 +510,7 @@ def _short_of_target(
         (p["step"], p["rule"]) == (step, rule) and p["episodes"] >= episodes for p in measures
     ):
         return False
-    point = {"step": step, "rule": rule, "episodes": episodes, "train_seconds": 0.0}
-    point |= {k: row.get(k) for k in ("normalized_score", "normalized_score_se", "paper_score", "mean_return")}
-    append_point(curve_path(campaign, run), point | {"recorded": time.strftime("%Y-%m-%dT%H:%M:%S")})
+    append_point(curve_path(campaign, run), _curve_point(step, rule, row, episodes, 0.0))
     report(f"{run.name}: {float(score):.1f} over {episodes} episodes misses target {run.target:g}: trains on")
     return True
 

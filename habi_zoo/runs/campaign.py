@@ -20,7 +20,8 @@ at any time:
 - then it evaluates its best curve point's checkpoint (:func:`final_choice`; the last one if none
   is kept) on ``final_episodes`` episodes with its best rule and bundles it only if it beats the
   bundled checkpoint by :data:`BUNDLE_MARGIN_SE` standard errors;
-  a new teacher's habit is trained, evaluated and bundled beside it.
+  a new teacher's habit is trained, evaluated and bundled beside it (with the habit's
+  ``select_every``, its best checkpoint on a curve of its own, ``zoo/curves/<habit>.csv``).
 
 A run's outcome is written last, to ``<log folder>/outcomes/<algo>-<task>.json``: a finished run
 is not trained again, nor one whose committed curve shows it ended on another machine.
@@ -68,7 +69,7 @@ from habi_zoo.registry import (
     zoo_folder,
 )
 from habi_zoo.runs.bundling import bundle_for_inference
-from habi_zoo.runs.folders import drop_checkpoints, latest_checkpoint, run_dirs
+from habi_zoo.runs.folders import checkpoint_step, drop_checkpoints, latest_checkpoint, run_dirs
 from habi_zoo.runs.train import TrainRequest, train
 
 BUNDLE_MARGIN_SE = 2.0
@@ -113,7 +114,9 @@ class CampaignRun:
     hyperparameters: dict[str, Any] = field(default_factory=dict)
     """Overrides of the CPU profile, for a run started from scratch."""
     habit: dict[str, Any] | None = None
-    """``{"n_timesteps": ..., "hyperparameters": {...}}``: train HI from a newly bundled teacher."""
+    """``{"n_timesteps": ..., "hyperparameters": {...}, "select_every": K}``: train HI from a newly
+    bundled teacher; with ``select_every``, the best of its checkpoints every K steps (on
+    ``eval_episodes``) gets the final evaluation, not the last one."""
 
     @property
     def name(self) -> str:
@@ -179,7 +182,7 @@ def load_campaign(
     return Campaign(name, tuple(runs), folder, curves_dir or zoo_folder() / "curves")
 
 
-HABIT_KEYS = ("n_timesteps", "hyperparameters")
+HABIT_KEYS = ("n_timesteps", "hyperparameters", "select_every")
 
 
 def _check_settings(path: Path, run: CampaignRun) -> None:
@@ -191,6 +194,9 @@ def _check_settings(path: Path, run: CampaignRun) -> None:
         check_keys(settings or {}, algo.sampler_class.names(), f"{where} rule {rule!r}", "inference setting")
     if run.habit is not None:
         check_keys(run.habit, list(HABIT_KEYS), f"{where} habit", "key")
+        every = run.habit.get("select_every")
+        if every is not None and (not isinstance(every, int) or isinstance(every, bool) or every < 1):
+            raise ValueError(f"{where} habit: select_every must be a positive number of steps, got {every!r}")
         habit_hp = run.habit.get("hyperparameters") or {}
         check_keys(habit_hp, algorithm_class("hi").config_class.accepted_names(), f"{where} habit hyperparameters")
 
@@ -728,6 +734,7 @@ def habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None]
         raise ValueError(f"{run.name} has no bundled teacher to habitize: bundle one first")
     habit = dict(run.habit)
     teacher = str(resolve(run.name))
+    every = habit.get("select_every")
     started = time.perf_counter()
     final = train(
         TrainRequest(
@@ -737,23 +744,53 @@ def habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None]
             n_timesteps=habit.get("n_timesteps"),
             hyperparameters=dict(habit.get("hyperparameters") or {}),
             teacher=teacher,
+            save_freq=every or TrainRequest.save_freq,
             progress=False,
         )
     )
     seconds = time.perf_counter() - started
-    row = _evaluate(campaign, final, run, {}, run.final_episodes)
     name = habit_entry(run)
+    chosen = _select_habit(campaign, run, final, every, report) if every else final
+    row = _evaluate(campaign, chosen, run, {}, run.final_episodes)
     entry = load_registry()[name]
     bundled = beats(row, entry.results if entry.status == "bundled" else None)
     if bundled:
-        header = read_header(final)
+        header = read_header(chosen)
         budget = _budget("hi", run.task, header.num_timesteps, "cpu") | {"teacher": run.name}
         budget["hyperparameters"] = _recipe("hi", header.hyperparameters)
         budget["train_wall_time_s"] = round(seconds, 1)  # labeling included
-        bundle_for_inference(name, final, registry_results(row), budget)
+        bundle_for_inference(name, chosen, registry_results(row), budget)
         _write_eval_records(campaign, run, name, resolve(name), row, report)
     report(f"{name}: {row.get('normalized_score', float('nan')):.1f} ({'bundled' if bundled else 'not bundled'})")
     return {"final": row, "bundled": bundled}
+
+
+def _score(point: dict[str, Any]) -> float:
+    score = point.get("normalized_score")
+    return -math.inf if score is None else float(score)
+
+
+def habit_curve_path(campaign: Campaign, run: CampaignRun) -> Path:
+    """The curve of the habit last trained from ``run``'s teacher: ``zoo/curves/<habit>.csv``."""
+    return campaign.curves_dir / f"{habit_entry(run)}.csv"
+
+
+def _select_habit(campaign: Campaign, run: CampaignRun, final: Path, every: int, report: Callable[[str], None]) -> Path:
+    """The habit's checkpoint for the final evaluation: its checkpoints every ``every`` steps and its
+    final model, each evaluated on ``eval_episodes`` episodes, and the best (the later on a tie).
+    A habit's score moves a lot from checkpoint to checkpoint, so the last one is a poor default.
+    Their points replace the habit's curve (that of the teacher habitized before)."""
+    files = {checkpoint_step(p): p for p in (final.parent / "checkpoints").glob("step_*.zip")}
+    files = {step: path for step, path in files.items() if step % every == 0}
+    files[read_header(final).num_timesteps] = final
+    points = []
+    for step in sorted(files):
+        row = _evaluate(campaign, files[step], run, {}, run.eval_episodes)
+        points.append(_curve_point(step, "habit", row, int(row["episodes"]), 0.0))
+        report(f"{habit_entry(run)} step {step}: {row.get('normalized_score', float('nan')):.1f}")
+    write_curve(habit_curve_path(campaign, run), points)
+    best = max(points, key=lambda p: (_score(p), p["step"]))
+    return files[best["step"]]
 
 
 # ---- many runs ---------------------------------------------------------------------------

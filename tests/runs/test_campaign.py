@@ -418,6 +418,47 @@ def test_habit_trains_from_the_bundled_teacher_and_bundles_a_better_habit(
     assert refused.returncode == 2 and "has no habit in the campaign file" in refused.stderr
 
 
+def test_a_habit_with_select_every_bundles_its_best_checkpoint_and_writes_its_curve(
+    umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from habi_zoo import HI
+    from habi_zoo.common.checkpoint import read_header
+    from habi_zoo.runs import campaign as campaigns
+
+    registry = _registry(tmp_path, monkeypatch, bundled_score=0.0)
+    entries = load_registry(registry)
+    entries["hi-dql-maze2d-umaze"].results = {"normalized_score": -1000.0, "normalized_score_se": 1.0}
+    save_registry(entries, registry)
+    monkeypatch.setenv("HABI_ZOO_CACHE", str(tmp_path / "cache"))
+    habit = {"n_timesteps": 30, "select_every": 10, "hyperparameters": {"max_states": 64, "batch_size": 32}}
+    campaign = load_campaign(_spec(tmp_path, habit=habit), curves_dir=tmp_path / "zoo" / "curves")
+    [run] = campaign.runs
+    curve_scores = {10: 4.0, 20: 9.0, 30: 2.0}  # the middle checkpoint is the best, not the last
+    finals: list[int] = []
+    evaluate = campaigns._evaluate
+
+    def scored(campaign: Any, model_path: Path, run: CampaignRun, rule: Any, episodes: int) -> dict[str, Any]:
+        step = read_header(model_path).num_timesteps
+        if episodes == run.final_episodes:  # the final evaluation is real
+            finals.append(step)
+            return evaluate(campaign, model_path, run, rule, episodes)
+        score = curve_scores[step]
+        return {"episodes": episodes, "normalized_score": score, "normalized_score_se": 1.0, "mean_return": score}
+
+    monkeypatch.setattr(campaigns, "_evaluate", scored)
+    reports: list[str] = []
+    outcome = campaigns.habitize(campaign, run, reports.append)
+    assert outcome["bundled"] and finals == [20], reports  # one final evaluation, of the best checkpoint
+    assert HI.load(tmp_path / "zoo" / "hi-dql-maze2d-umaze.zip").num_timesteps == 20
+    assert load_registry(registry)["hi-dql-maze2d-umaze"].budget["gradient_steps"] == 20  # type: ignore[index]
+    curve = read_curve(tmp_path / "zoo" / "curves" / "hi-dql-maze2d-umaze.csv")
+    assert [(p["step"], p["rule"], p["episodes"], p["normalized_score"]) for p in curve] == [
+        (10, "habit", 2, 4.0),
+        (20, "habit", 2, 9.0),
+        (30, "habit", 2, 2.0),
+    ]
+
+
 def test_stop_rules_and_the_bundle_margin() -> None:
     run = CampaignRun("dql", "hopper-medium", step_cap=100, target=80.0, eval_every=10, min_steps=30)
 
@@ -485,6 +526,7 @@ def test_a_campaign_file_with_a_typo_is_refused(tmp_path: Path) -> None:
         ({"rules": {"fast": {"n_candidate": 5}}}, "rule 'fast': unknown inference setting 'n_candidate'.*n_candidates"),
         ({"habit": {"n_steps": 10}}, "habit: unknown key 'n_steps'.*n_timesteps"),
         ({"habit": {"hyperparameters": {"latnt_dim": 8}}}, "habit hyperparameters: .*'latnt_dim'.*latent_dim"),
+        ({"habit": {"select_every": 0}}, "habit: select_every must be a positive number of steps, got 0"),
     ],
 )
 def test_a_setting_the_run_cannot_take_is_refused_when_the_campaign_loads(

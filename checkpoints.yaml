@@ -1787,31 +1787,33 @@ checkpoints:
     dataset_id: habi-zoo/kitchen/partial-scripted-v0
     teacher: dql-kitchen-partial-scripted
     file: hi-dql-kitchen-partial-scripted.zip
-    sha256: 4cc70ed9dae63d955a9eaa803320b7350cb4bbe9537c3d615212576867a28e04
+    sha256: a465f071e19c9598ab095eb869030706f28d66d4f890d834a713c697b3203f2d
     bundled_path: zoo/hi-dql-kitchen-partial-scripted.zip
     budget:
-      gradient_steps: 20000
+      gradient_steps: 100000
       paper_gradient_steps: 1000000
       profile: cpu
-      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread, beside another job
       teacher: dql-kitchen-partial-scripted
       hyperparameters:
         beta_learning_rate: 0.02
         label_candidates: 1
         label_stored: 1
-        max_states: 100000
-      train_wall_time_s: 530.6
+        max_states: null
+        latent_dim: 128
+        hidden_size: 128
+      train_wall_time_s: 1106
     results:
-      normalized_score: 35.25
-      normalized_score_se: 1.545
-      paper_score: 35.25
-      paper_score_se: 1.545
+      normalized_score: 33.75
+      normalized_score_se: 2.012
+      paper_score: 33.75
+      paper_score_se: 2.012
       paper_metric: sub-tasks done x 25
-      mean_return: 1.41
-      return_se: 0.062
+      mean_return: 1.35
+      return_se: 0.08
       success_rate: null
       episodes: 100
-      decisions_per_second: 6388.8
+      decisions_per_second: 11718.5
       seed: 0
       n_envs: 10
       deterministic: true
@@ -1820,6 +1822,26 @@ checkpoints:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/kitchen/partial-scripted-v0
+      n1:
+        normalized_score: 13.0
+        normalized_score_se: 2.193
+        paper_score: 13.0
+        paper_score_se: 2.193
+        paper_metric: sub-tasks done x 25
+        mean_return: 0.52
+        return_se: 0.088
+        success_rate: null
+        episodes: 100
+        decisions_per_second: 16329.6
+        seed: 0
+        n_envs: 10
+        deterministic: true
+        noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/kitchen/partial-scripted-v0
+      note: '128-wide: the 256-wide habit''s score (35.2 +- 1.5) within noise, 1.4x faster for one observation'
   hi-dql-kitchen-mixed-scripted:
     algo: hi
     task: kitchen-mixed-scripted

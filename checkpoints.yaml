@@ -567,32 +567,29 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/kitchen/mixed-scripted-v0
     file: dql-kitchen-mixed-scripted.zip
-    sha256: bea6d4207228c0620499ec72deb6c76e6d0436a40be17822d1eef6f6f7875cea
+    sha256: 59924df1ea43419ff7d3280acd4f9f31550eb35ad511c3c4912644f1bd84bc53
     bundled_path: zoo/dql-kitchen-mixed-scripted.zip
     budget:
-      gradient_steps: 15000
+      gradient_steps: 100000
       paper_gradient_steps: 1000000
       profile: cpu
-      hidden_sizes:
-      - 256
-      - 256
-      - 256
-      batch_size: 256
-      eta: 0.005
-      seed: 0
-      train_wall_time_s: 1032
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      rule: online-softmax
+      hyperparameters:
+        eta: 0.005
+        grad_norm: 10.0
+      campaign_train_seconds: 6505.0
     results:
-      normalized_score: 2.5
-      normalized_score_se: 0.75
-      paper_score: 2.5
-      paper_score_se: 0.75
+      normalized_score: 32.25
+      normalized_score_se: 1.914
+      paper_score: 32.25
+      paper_score_se: 1.914
       paper_metric: sub-tasks done x 25
-      mean_return: 0.1
-      return_se: 0.03
+      mean_return: 1.29
+      return_se: 0.077
       success_rate: null
       episodes: 100
-      decisions_per_second: 252.6
+      decisions_per_second: 484.5
       seed: 0
       n_envs: 10
       deterministic: true
@@ -603,8 +600,6 @@ checkpoints:
         temperature: 1.0
         inference_actor: online
       dataset_id: habi-zoo/kitchen/mixed-scripted-v0
-      note: CPU budget (1.5% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
-        on habi-zoo/kitchen/mixed-scripted-v0 (scripted demonstrations, not D4RL's)
   dql-antmaze-medium-play:
     algo: dql
     task: antmaze-medium-play

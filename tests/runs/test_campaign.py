@@ -57,6 +57,21 @@ def _unbundling_run(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, **run: obje
     return campaign, only
 
 
+def _habit_run(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, habit: dict[str, Any]
+) -> tuple[Path, Campaign, CampaignRun]:
+    """A tiny campaign's one run with ``habit``, against a registry copy whose bundled teacher is
+    the packaged file and whose bundled habit any habit beats."""
+    registry = _registry(tmp_path, monkeypatch, bundled_score=0.0)
+    entries = load_registry(registry)
+    entries["hi-dql-maze2d-umaze"].results = {"normalized_score": -1000.0, "normalized_score_se": 1.0}
+    save_registry(entries, registry)
+    monkeypatch.setenv("HABI_ZOO_CACHE", str(tmp_path / "cache"))
+    campaign = load_campaign(_spec(tmp_path, habit=habit), curves_dir=tmp_path / "zoo" / "curves")
+    [run] = campaign.runs
+    return registry, campaign, run
+
+
 def _campaign(tmp_path: Path, spec: Path) -> subprocess.Popen[str]:
     return subprocess.Popen(
         [sys.executable, "-m", "habi_zoo", "campaign", "run", str(spec), "--jobs", "1"],
@@ -377,14 +392,8 @@ def test_habit_trains_from_the_bundled_teacher_and_bundles_a_better_habit(
     from habi_zoo import HI
     from habi_zoo.runs.campaign import habitize
 
-    registry = _registry(tmp_path, monkeypatch, bundled_score=0.0)
-    entries = load_registry(registry)
-    entries["hi-dql-maze2d-umaze"].results = {"normalized_score": -1000.0, "normalized_score_se": 1.0}
-    save_registry(entries, registry)
-    monkeypatch.setenv("HABI_ZOO_CACHE", str(tmp_path / "cache"))
     habit = {"n_timesteps": 20, "hyperparameters": {"max_states": 64, "batch_size": 32}}
-    campaign = load_campaign(_spec(tmp_path, habit=habit), curves_dir=tmp_path / "zoo" / "curves")
-    [run] = campaign.runs
+    registry, campaign, run = _habit_run(tmp_path, monkeypatch, habit)
     reports: list[str] = []
     outcome = habitize(campaign, run, reports.append)
     assert outcome["bundled"] and outcome["final"]["episodes"] == 4, reports
@@ -425,14 +434,8 @@ def test_a_habit_with_select_every_bundles_its_best_checkpoint_and_writes_its_cu
     from habi_zoo.common.checkpoint import read_header
     from habi_zoo.runs import campaign as campaigns
 
-    registry = _registry(tmp_path, monkeypatch, bundled_score=0.0)
-    entries = load_registry(registry)
-    entries["hi-dql-maze2d-umaze"].results = {"normalized_score": -1000.0, "normalized_score_se": 1.0}
-    save_registry(entries, registry)
-    monkeypatch.setenv("HABI_ZOO_CACHE", str(tmp_path / "cache"))
     habit = {"n_timesteps": 30, "select_every": 10, "hyperparameters": {"max_states": 64, "batch_size": 32}}
-    campaign = load_campaign(_spec(tmp_path, habit=habit), curves_dir=tmp_path / "zoo" / "curves")
-    [run] = campaign.runs
+    registry, campaign, run = _habit_run(tmp_path, monkeypatch, habit)
     curve_scores = {10: 4.0, 20: 9.0, 30: 2.0}  # the middle checkpoint is the best, not the last
     finals: list[int] = []
     evaluate = campaigns._evaluate

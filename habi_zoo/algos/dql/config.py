@@ -8,7 +8,7 @@ from typing import ClassVar
 from habi_zoo.common.config import AlgoConfig, SamplerSettings
 
 REWARD_MODES = ("none", "cql_antmaze", "minus_one", "standardize")
-SELECTIONS = ("softmax", "argmax")
+SELECTIONS = ("softmax", "argmax", "mean")
 INFERENCE_ACTORS = ("ema", "online")
 
 
@@ -48,7 +48,8 @@ class DQLConfig(AlgoConfig):
     n_candidates: int = 50
     """Actions sampled per decision; the critic picks one."""
     selection: str = "softmax"
-    """softmax: draw one by softmax(Q / temperature), from the call's noise (the published rule); argmax: the best."""
+    """softmax: draw one by softmax(Q / temperature), from the call's noise (the published rule); argmax: the
+    best; mean: the candidates' mean, the actor's mean action estimated from its samples (not in the paper)."""
     temperature: float = 1.0
     inference_actor: str = "ema"
     """ema | online: which actor samples at inference (the published code: online); the critic's targets

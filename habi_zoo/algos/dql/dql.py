@@ -172,8 +172,10 @@ class DQL(OfflineAlgorithm):
     def _predict_normalized(self, obs: torch.Tensor, noise: NoiseSource) -> torch.Tensor:
         """The decision rule of the sampler settings: ``n_candidates`` actions from the
         ``inference_actor``, one kept by ``selection`` (softmax over the target critic's min-Q at
-        ``temperature``, drawn from ``noise``; or the argmax)."""
+        ``temperature``, drawn from ``noise``; or the argmax), or their mean."""
         actions, values = self._candidates(obs, self.n_candidates, noise)
+        if self.selection == "mean":
+            return actions.mean(dim=1)
         if self.selection == "argmax" or self.n_candidates == 1:
             choice = values.argmax(dim=1)
         else:

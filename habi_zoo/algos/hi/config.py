@@ -8,6 +8,7 @@ from typing import ClassVar
 from habi_zoo.common.config import AlgoConfig, SamplerSettings
 
 BATCH_PRECISIONS = ("float32", "bfloat16")
+LABEL_TARGETS = ("best", "mean")
 
 
 @dataclass
@@ -40,6 +41,10 @@ class HIConfig(AlgoConfig):
     """Teacher candidates per labeled state; the best is the habit's target a*."""
     label_stored: int = 20
     """Candidates (with their values) kept per state to train the critic."""
+    label_target: str = "best"
+    """What the habit imitates: "best", the teacher's highest-valued candidate a* (the paper), or
+    "mean", the mean of the ``label_stored`` candidates: for a teacher that decides better by
+    averaging its samples than by their values (DQL's ``selection: mean``)."""
     label_batch_size: int = 256
     max_states: int | None = None
     """Label a random subset of this many dataset states (recorded), for slow teachers."""
@@ -68,6 +73,8 @@ class HIConfig(AlgoConfig):
         ):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
+        if self.label_target not in LABEL_TARGETS:
+            raise ValueError(f"label_target must be one of {', '.join(LABEL_TARGETS)}, got {self.label_target!r}")
         if self.label_stored > self.label_candidates:
             raise ValueError(
                 f"label_stored ({self.label_stored}) cannot exceed label_candidates ({self.label_candidates})"

@@ -222,6 +222,8 @@ class HI(OfflineAlgorithm):
                 best = np.concatenate([best, visited.best_actions])
                 candidates = np.concatenate([candidates, visited.actions])
                 values = np.concatenate([values, visited.values])
+            if self.config.label_target == "mean":
+                best = candidates.mean(axis=1)
             mean, std = float(values.mean()), max(float(values.std()), 1e-6)
             self._train = {
                 "obs": tensor(self.obs_normalizer.normalize(states)),

@@ -134,6 +134,18 @@ def test_decision_kernel_matches_the_reference_chain() -> None:
         torch.testing.assert_close(values, model.policy.critic_target.q_min(obs.repeat_interleave(n, 0), fast))
 
 
+def test_mean_selection_decides_the_mean_of_the_candidates() -> None:
+    model = DQL("MlpPolicy", dict_dataset(), seed=0, selection="mean", n_candidates=6, **TINY).learn(5, log_interval=0)
+    flat = np.random.default_rng(0).normal(size=(4, 5)).astype(np.float32)
+    obs = {"observation": flat[:, :3], "desired_goal": flat[:, 3:]}
+    decided, _ = model.predict(obs, deterministic=True)
+    with torch.inference_mode():  # the same candidates: deterministic decisions restart the model's fixed stream
+        candidates, _ = model._candidates(model._teacher_batch(flat), 6, model._fixed_stream.restart(4))
+    np.testing.assert_allclose(decided, model.unscale_action(candidates.mean(dim=1).numpy()), rtol=1e-5, atol=1e-5)
+    model.selection = "argmax"
+    assert not np.allclose(model.predict(obs, deterministic=True)[0], decided)
+
+
 def test_propose_is_the_teacher_interface() -> None:
     model = DQL("MlpPolicy", dict_dataset(), seed=0, **TINY)
     actions, values = model.propose(np.zeros((6, 5), np.float32), 7)

@@ -185,6 +185,34 @@ class CountingTeacher:
         return actions, values
 
 
+class TwoModeTeacher:
+    """Samples -0.6 or +0.6 with equal odds (plus a little noise), whose mean is 0; its values prefer +0.6."""
+
+    def fingerprint(self) -> str:
+        return "two-mode-teacher-v1"
+
+    def propose(self, obs_batch: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+        rng = np.random.default_rng(len(obs_batch))
+        modes = np.where(rng.random((len(obs_batch), n, 1)) < 0.5, -0.6, 0.6)
+        actions = (modes + 0.05 * rng.standard_normal(modes.shape)).astype(np.float32)
+        return actions, actions[..., 0].copy()
+
+
+@pytest.mark.parametrize(("label_target", "expected"), [("best", 0.6), ("mean", 0.0)])
+def test_a_habit_imitates_the_teachers_best_or_mean_candidate(label_target: str, expected: float) -> None:
+    habit = HI(
+        "MlpPolicy",
+        bandit_dataset(1000),
+        teacher=TwoModeTeacher(),
+        seed=0,
+        label_cache=None,
+        **{**BANDIT_HI, "label_candidates": 8, "label_stored": 8, "label_target": label_target},
+    )
+    habit.learn(1000, log_interval=0)
+    samples, _ = habit.sample_actions(np.random.default_rng(3).normal(size=(50, 1)).astype(np.float32), 64)
+    assert abs(float(samples.mean()) - expected) < 0.1  # the prior's samples, before the critic chooses
+
+
 def test_labels_are_cached_resumable_and_subsettable(tmp_path: Path) -> None:
     data = bandit_dataset(1000)
     teacher = CountingTeacher()
@@ -255,6 +283,8 @@ def test_ablation_options_and_errors(tmp_path: Path) -> None:
         HI("MlpPolicy", bandit_dataset(50), teacher=42)
     with pytest.raises(RuntimeError, match="needs a teacher"):
         HI("MlpPolicy", bandit_dataset(50), **TINY_HI).learn(1)
+    with pytest.raises(ValueError, match="label_target must be one of best, mean, got 'median'"):
+        HI("MlpPolicy", bandit_dataset(50), teacher=teacher, label_target="median")
 
 
 def test_lr_decay_anneals_both_learning_rates_and_resumes_exactly(tmp_path: Path) -> None:

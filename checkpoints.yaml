@@ -531,36 +531,58 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/kitchen/partial-scripted-v0
     file: dql-kitchen-partial-scripted.zip
-    sha256: fa3a7358545241d2b2ae00ab9d34c37a8ef56cf12dd45952eb2451baed16256f
+    sha256: ba97ab868dd909ee3e5cce300a76d18419f0652cdb86979462baeb0dd790dc8a
     bundled_path: zoo/dql-kitchen-partial-scripted.zip
     budget:
       gradient_steps: 100000
       paper_gradient_steps: 1000000
       profile: cpu
       machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
-      rule: ema-single
+      rule: ema-mean
       campaign_train_seconds: 6619.3
     results:
-      normalized_score: 69.75
-      normalized_score_se: 3.713
-      paper_score: 69.75
-      paper_score_se: 3.713
+      normalized_score: 96.5
+      normalized_score_se: 1.119
+      paper_score: 96.5
+      paper_score_se: 1.119
       paper_metric: sub-tasks done x 25
-      mean_return: 2.79
-      return_se: 0.149
+      mean_return: 3.86
+      return_se: 0.045
       success_rate: null
       episodes: 100
-      decisions_per_second: 2378.7
+      decisions_per_second: 673.8
       seed: 0
       n_envs: 10
       deterministic: true
       noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
-        n_candidates: 1
-        selection: softmax
+        n_candidates: 10
+        selection: mean
         temperature: 1.0
         inference_actor: ema
       dataset_id: habi-zoo/kitchen/partial-scripted-v0
+      stochastic:
+        normalized_score: 96.5
+        normalized_score_se: 1.119
+        paper_score: 96.5
+        paper_score_se: 1.119
+        paper_metric: sub-tasks done x 25
+        mean_return: 3.86
+        return_se: 0.045
+        success_rate: null
+        episodes: 100
+        decisions_per_second: 488.5
+        seed: 0
+        n_envs: 10
+        deterministic: false
+        noise: model generator (seeded 0)
+        sampler:
+          n_candidates: 10
+          selection: mean
+          temperature: 1.0
+          inference_actor: ema
+        dataset_id: habi-zoo/kitchen/partial-scripted-v0
+      note: the 100,000-step file bundled before (ema-single, 69.8), deciding by the mean of 10 EMA samples
   dql-kitchen-mixed-scripted:
     algo: dql
     task: kitchen-mixed-scripted

@@ -40,10 +40,14 @@ runs:
     <<: *dql_maze
     task: kitchen-partial-scripted
     target: 50
-    rules:  # on the kitchen the critic's argmax picks its mistakes: one EMA sample scored 25.0 to 0.0 at 55,000 steps
+    # On the kitchen the critic's argmax picks its mistakes: one EMA sample scored 25.0 to 0.0 at
+    # 55,000 steps. On the partial one the mean of 10 EMA samples beat every other rule at 100,000
+    # steps (96.5 against one sample's 69.8, 100 episodes); on the mixed one it scored 0.0 to 3.8.
+    rules:
       ema-argmax: {inference_actor: ema, selection: argmax}
       online-softmax: {inference_actor: online, selection: softmax}
       ema-single: {inference_actor: ema, n_candidates: 1}
+      ema-mean: {inference_actor: ema, selection: mean, n_candidates: 10}
     # Kitchen habits: labels of the teacher's one sample (no argmax over candidates), every state,
     # 128 wide (scored as 256 wide, 1.4x faster). A kitchen habit's score moves from checkpoint to
     # checkpoint (0.0, 41.0, 28.5 at 20,000, 60,000, 100,000 steps), so the best of every 20,000 goes on.
@@ -51,4 +55,6 @@ runs:
       n_timesteps: 100000
       select_every: 20000
       hyperparameters: {<<: *dql_habit, max_states: null, label_candidates: 1, label_stored: 1}
-  - {<<: *dql_kitchen, task: kitchen-mixed-scripted}
+  - <<: *dql_kitchen
+    task: kitchen-mixed-scripted
+    rules: {ema-argmax: {inference_actor: ema, selection: argmax}, online-softmax: {inference_actor: online, selection: softmax}, ema-single: {inference_actor: ema, n_candidates: 1}}

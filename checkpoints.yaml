@@ -589,10 +589,10 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/kitchen/mixed-scripted-v0
     file: dql-kitchen-mixed-scripted.zip
-    sha256: 59924df1ea43419ff7d3280acd4f9f31550eb35ad511c3c4912644f1bd84bc53
+    sha256: ba2fbded58723e8a493c482f055eae8f4fe6073eedc733924a4067643a102c18
     bundled_path: zoo/dql-kitchen-mixed-scripted.zip
     budget:
-      gradient_steps: 100000
+      gradient_steps: 175000
       paper_gradient_steps: 1000000
       profile: cpu
       machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
@@ -600,18 +600,18 @@ checkpoints:
       hyperparameters:
         eta: 0.005
         grad_norm: 10.0
-      campaign_train_seconds: 6505.0
+      campaign_train_seconds: 12544.1
     results:
-      normalized_score: 32.25
-      normalized_score_se: 1.914
-      paper_score: 32.25
-      paper_score_se: 1.914
+      normalized_score: 50.5
+      normalized_score_se: 1.457
+      paper_score: 50.5
+      paper_score_se: 1.457
       paper_metric: sub-tasks done x 25
-      mean_return: 1.29
-      return_se: 0.077
+      mean_return: 2.02
+      return_se: 0.058
       success_rate: null
       episodes: 100
-      decisions_per_second: 484.5
+      decisions_per_second: 166.0
       seed: 0
       n_envs: 10
       deterministic: true

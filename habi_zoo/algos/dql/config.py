@@ -46,7 +46,7 @@ class DQLConfig(AlgoConfig):
     normalize_obs: bool = True
     """Gaussian observation normalization (CleanDiffuser's choice; the original DQL uses raw states)."""
     n_candidates: int = 50
-    """Actions sampled per decision; the critic picks one."""
+    """Actions sampled per decision; ``selection`` keeps one, or their mean."""
     selection: str = "softmax"
     """softmax: draw one by softmax(Q / temperature), from the call's noise (the published rule); argmax: the
     best; mean: the candidates' mean, the actor's mean action estimated from its samples (not in the paper)."""

@@ -1862,10 +1862,44 @@ checkpoints:
   hi-dql-kitchen-mixed-scripted:
     algo: hi
     task: kitchen-mixed-scripted
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/kitchen/mixed-scripted-v0
     teacher: dql-kitchen-mixed-scripted
-    reason: the habit of the DQL kitchen teacher is trained by campaigns/planners.yml once its teacher improves
+    file: hi-dql-kitchen-mixed-scripted.zip
+    sha256: 926a560680e89387c0ce91251c966edf2027345ef053ee3d89abd331ae83548c
+    bundled_path: zoo/hi-dql-kitchen-mixed-scripted.zip
+    budget:
+      gradient_steps: 100000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      teacher: dql-kitchen-mixed-scripted
+      hyperparameters:
+        beta_learning_rate: 0.02
+        hidden_size: 128
+        label_candidates: 1
+        label_stored: 1
+        latent_dim: 128
+      train_wall_time_s: 1600.9
+    results:
+      normalized_score: 13.25
+      normalized_score_se: 1.248
+      paper_score: 13.25
+      paper_score_se: 1.248
+      paper_metric: sub-tasks done x 25
+      mean_return: 0.53
+      return_se: 0.05
+      success_rate: null
+      episodes: 100
+      decisions_per_second: 9187.8
+      seed: 0
+      n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
+      sampler:
+        n_candidates: 5
+        batch_precision: float32
+      dataset_id: habi-zoo/kitchen/mixed-scripted-v0
   hi-antmaze-medium-play:
     algo: hi
     task: antmaze-medium-play

@@ -3,11 +3,12 @@ HI (habitual inference). Every CLI, the registry's tests and :func:`load_model` 
 
 from __future__ import annotations
 
+import dataclasses
 import importlib
 import os
 from typing import TYPE_CHECKING, Any
 
-from habi_zoo.common.checkpoint import read_header
+from habi_zoo.common.checkpoint import CheckpointHeader, read_header, same_weights
 from habi_zoo.registry import resolve
 
 if TYPE_CHECKING:
@@ -59,3 +60,22 @@ def load_model(
         wanted = " or ".join(a.upper() for a in algorithms_allowed)
         raise ValueError(f"{path} holds a {held!r} model; expected {wanted}")
     return algorithm_class(held).load(path, **kwargs)
+
+
+def same_model(first: str | os.PathLike[str], second: str | os.PathLike[str]) -> bool:
+    """Whether two checkpoint files hold the same model: the same weights and header, each file's
+    hyperparameters completed with the defaults of keys added since it was written, whatever the
+    zip metadata or the library versions that wrote them."""
+    if not same_weights(first, second):
+        return False
+    completed = [_completed_header(read_header(path)) for path in (first, second)]
+    return completed[0] == completed[1]
+
+
+def _completed_header(header: CheckpointHeader) -> CheckpointHeader:
+    """``header`` with its hyperparameters as its algorithm's config reads them, and no versions."""
+    cls = algorithm_class(header.algorithm)
+    config = cls.config_class.from_kwargs(header.hyperparameters).to_dict()
+    inference = set(cls.sampler_class.names())  # saved once, as the header's sampler
+    hyperparameters = {k: v for k, v in config.items() if k not in inference}
+    return dataclasses.replace(header, hyperparameters=hyperparameters, library_versions=None)

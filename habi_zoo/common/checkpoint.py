@@ -158,10 +158,11 @@ def library_versions() -> dict[str, str]:
 ZIP_TIME = (1980, 1, 1, 0, 0, 0)
 
 
-def same_contents(first: str | os.PathLike[str], second: str | os.PathLike[str]) -> bool:
-    """Whether two checkpoint files hold the same header and weights, whatever their zip metadata."""
+def same_weights(first: str | os.PathLike[str], second: str | os.PathLike[str]) -> bool:
+    """Whether two checkpoint files hold the same weights, whatever their zip metadata (the
+    model-level comparison is :func:`habi_zoo.algos.same_model`)."""
     with zipfile.ZipFile(first) as a, zipfile.ZipFile(second) as b:
-        return all(a.read(member) == b.read(member) for member in (CONFIG_MEMBER, WEIGHTS_MEMBER))
+        return a.read(WEIGHTS_MEMBER) == b.read(WEIGHTS_MEMBER)
 
 
 def write_checkpoint(

@@ -45,9 +45,9 @@ from typing import Any
 import torch
 import yaml
 
-from habi_zoo.algos import ALGORITHM_NAMES, algorithm_class, load_model
+from habi_zoo.algos import ALGORITHM_NAMES, algorithm_class, load_model, same_model
 from habi_zoo.algos.hyperparams import check_keys, load_hyperparams
-from habi_zoo.common.checkpoint import CheckpointError, read_header, same_contents
+from habi_zoo.common.checkpoint import CheckpointError, read_header
 from habi_zoo.data.tasks import get_task
 from habi_zoo.datagen.by_task import ensure_dataset
 from habi_zoo.evaluation import (
@@ -657,7 +657,7 @@ def _bundle_if_better(
 def _is_bundled_file(name: str, path: Path) -> bool:
     """Whether the registry entry ``name`` is bundled with the same header and weights as ``path``."""
     entry = load_registry().get(name)
-    return entry is not None and entry.status == "bundled" and same_contents(path, resolve(name))
+    return entry is not None and entry.status == "bundled" and same_model(path, resolve(name))
 
 
 def _bundled_candidate(campaign: Campaign, run: CampaignRun) -> Path | None:

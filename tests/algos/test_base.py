@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -102,3 +104,38 @@ def test_an_inference_only_file_refuses_settings_that_need_what_it_left_out(tmp_
     lean.set_dataset(dict_dataset())
     lean.learn(2, log_interval=0)  # trained on, the rebuilt actor is the model's own
     lean.inference_actor = "online"
+
+
+def test_same_model_reads_an_older_header_with_the_defaults_of_newer_keys(tmp_path: Path) -> None:
+    import json
+    import zipfile
+
+    from habi_zoo.algos import same_model
+    from habi_zoo.common.checkpoint import CONFIG_MEMBER
+    from tests.algos.dql.helpers import TINY, dict_dataset
+
+    cls = algorithm_class("dql")
+    model = cls("MlpPolicy", dict_dataset(), seed=0, **TINY).learn(5, log_interval=0)
+    model.save(tmp_path / "new.zip", inference_only=True)
+
+    def rewritten(name: str, change: Callable[[dict[str, Any]], None]) -> Path:
+        with zipfile.ZipFile(tmp_path / "new.zip") as zf:
+            members = {member: zf.read(member) for member in zf.namelist()}
+        config = json.loads(members[CONFIG_MEMBER])
+        change(config)
+        members[CONFIG_MEMBER] = json.dumps(config).encode()
+        with zipfile.ZipFile(tmp_path / name, "w") as zf:
+            for member, data in members.items():
+                zf.writestr(member, data)
+        return tmp_path / name
+
+    def older(config: dict[str, Any]) -> None:  # written before the key existed, at its default
+        del config["hyperparameters"]["lr_decay_steps"]
+        config["library_versions"] = {"torch": "0.0"}
+
+    assert same_model(tmp_path / "new.zip", rewritten("old.zip", older))
+    assert not same_model(tmp_path / "new.zip", rewritten("eta.zip", lambda c: c["hyperparameters"].update(eta=0.5)))
+    assert not same_model(tmp_path / "new.zip", rewritten("seed.zip", lambda c: c.update(seed=1)))
+    model.learn(1, reset_num_timesteps=False, log_interval=0)
+    model.save(tmp_path / "trained.zip", inference_only=True)
+    assert not same_model(tmp_path / "new.zip", tmp_path / "trained.zip")

@@ -11,7 +11,7 @@ from habi_zoo.common.checkpoint import (
     CheckpointError,
     load_state_strict,
     read_checkpoint,
-    same_contents,
+    same_weights,
     write_checkpoint,
 )
 
@@ -45,14 +45,14 @@ def _rewrite(path: Path, config: dict | None = None, weights: bytes | None = Non
             zf.writestr(name, data)
 
 
-def test_the_same_model_saved_twice_is_the_same_file_and_same_contents_ignores_zip_metadata(tmp_path: Path) -> None:
+def test_the_same_model_saved_twice_is_the_same_file_and_same_weights_ignores_zip_metadata(tmp_path: Path) -> None:
     first = _write(tmp_path / "a")
     second = _write(tmp_path / "b")
     assert first.read_bytes() == second.read_bytes()  # no save time inside: sha256-keyed caches hit
     _rewrite(second)  # the same members, written with this moment's zip timestamps
-    assert first.read_bytes() != second.read_bytes() and same_contents(first, second)
-    other = write_checkpoint(tmp_path / "c", {"algorithm": "DQL", "seed": 1}, {"w": torch.zeros(2, 3)})
-    assert not same_contents(first, other)
+    assert first.read_bytes() != second.read_bytes() and same_weights(first, second)
+    other = write_checkpoint(tmp_path / "c", {"algorithm": "DQL", "seed": 0}, {"w": torch.zeros(2, 3)})
+    assert not same_weights(first, other)
 
 
 def test_flipped_weight_byte_is_refused(tmp_path: Path) -> None:

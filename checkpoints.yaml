@@ -1391,32 +1391,33 @@ checkpoints:
     dataset_id: habi-zoo/hopper/medium-expert-v0
     teacher: dql-hopper-medium-expert
     file: hi-hopper-medium-expert.zip
-    sha256: 09b1f5d71ace810307fbff89f5aa9e38a6720589e17c07bc9a03f829b29130c3
+    sha256: d4c3a537e2c070b9616235ef5024f872b028cb7f3fef05344617932ef46cc9b5
     bundled_path: zoo/hi-hopper-medium-expert.zip
     budget:
-      gradient_steps: 20000
+      gradient_steps: 40000
       paper_gradient_steps: 1000000
       profile: cpu
-      labeled_states: 100000
-      teacher_candidates: 50
-      stored_candidates: 10
-      latent_dim: 256
-      hidden_size: 256
-      seed: 0
-      train_wall_time_s: 664
-      labeling_wall_time_s: 316
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      teacher: dql-hopper-medium-expert
+      hyperparameters:
+        beta_learning_rate: 0.02
+        label_stored: 10
+        max_states: 100000
+        visit_episodes: 20
+        visit_every: 2000
+        visit_rounds: 19
+      train_wall_time_s: 1572.8
     results:
-      normalized_score: 0.926
-      normalized_score_se: 0.002
-      paper_score: 0.926
-      paper_score_se: 0.002
+      normalized_score: 1.282
+      normalized_score_se: 0.004
+      paper_score: 1.282
+      paper_score_se: 0.004
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 9.863
-      return_se: 0.064
+      mean_return: 21.451
+      return_se: 0.137
       success_rate: null
       episodes: 100
-      decisions_per_second: 6178.7
+      decisions_per_second: 10384.8
       seed: 0
       n_envs: 10
       deterministic: true
@@ -1425,8 +1426,6 @@ checkpoints:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/hopper/medium-expert-v0
-      note: habitized from dql-hopper-medium-expert; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval --episodes
-        100 --n-envs 10 on habi-zoo's regenerated hopper-medium-expert data
   hi-halfcheetah-medium:
     algo: hi
     task: halfcheetah-medium

@@ -181,11 +181,15 @@ class DQL(OfflineAlgorithm):
             actions = self._kernel.sample(self._inference_actor(), obs, self.n_candidates, noise)  # type: ignore[arg-type]
             return actions.mean(dim=1)
         actions, values = self._candidates(obs, self.n_candidates, noise)
-        if self.selection == "argmax":
-            choice = values.argmax(dim=1)
-        else:
-            choice = noise.categorical(torch.softmax(values / self.temperature, dim=1))
+        choice = self._choice(values, noise)
         return actions[torch.arange(actions.shape[0], device=actions.device), choice]
+
+    def _choice(self, values: torch.Tensor, noise: NoiseSource) -> torch.Tensor:
+        """Values (B, n) -> the index (B,) that ``selection`` keeps: the argmax, or a draw from
+        softmax(values / temperature)."""
+        if self.selection == "argmax":
+            return values.argmax(dim=1)
+        return noise.categorical(torch.softmax(values / self.temperature, dim=1))
 
     def propose(self, obs_batch: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
         """The teacher interface: flat observations (B, obs_dim) in observation units ->
@@ -195,6 +199,20 @@ class DQL(OfflineAlgorithm):
             normalized = self._teacher_batch(obs_batch)
             actions, values = self._candidates(normalized, n, SharedStream(self._generator, normalized.shape[0]))
         return self.unscale_action(actions.cpu().numpy()), values.cpu().numpy()
+
+    def choose(self, values: np.ndarray) -> np.ndarray:
+        """The teacher interface's decision rule: the values (B, n) of :meth:`propose`'s candidates
+        -> the index (B,) of the one this model's ``selection`` keeps, drawn with its generator.
+        The mean rule keeps none of them (HI's ``label_target: mean`` imitates it)."""
+        if self.selection == "mean":
+            raise ValueError(
+                "this DQL teacher decides by the mean of its candidates (selection: mean), not by one of them: "
+                "habitize it with label_target=mean"
+            )
+        scores = torch.as_tensor(np.asarray(values, dtype=np.float32), device=self._generator.device)
+        if scores.ndim != 2:
+            raise ValueError(f"choose() expects values of shape (B, n), got {tuple(scores.shape)}")
+        return self._choice(scores, SharedStream(self._generator, scores.shape[0])).cpu().numpy()
 
     def action_values(self, obs_batch: np.ndarray, actions: np.ndarray) -> np.ndarray:
         """The target critic's min(Q1', Q2') of given actions: flat observations (B, obs_dim) and

@@ -8,7 +8,7 @@ from typing import ClassVar
 from habi_zoo.common.config import AlgoConfig, SamplerSettings
 
 BATCH_PRECISIONS = ("float32", "bfloat16")
-LABEL_TARGETS = ("best", "mean")
+LABEL_TARGETS = ("best", "rule", "mean")
 
 
 @dataclass
@@ -46,9 +46,11 @@ class HIConfig(AlgoConfig):
     label_stored: int = 20
     """Candidates (with their values) kept per state to train the critic."""
     label_target: str = "best"
-    """What the habit imitates: "best", the teacher's highest-valued candidate a* (the paper), or
-    "mean", the mean of the ``label_stored`` candidates: for a teacher that decides better by
-    averaging its samples than by their values (DQL's ``selection: mean``)."""
+    """What the habit imitates: "best", the teacher's highest-valued candidate a* (the paper);
+    "rule", the candidate the teacher's own decision rule keeps (DQL's softmax draw: for a teacher
+    whose critic's argmax picks its mistakes); or "mean", the mean of the ``label_stored``
+    candidates: for a teacher that decides better by averaging its samples than by their values
+    (DQL's ``selection: mean``)."""
     label_batch_size: int = 256
     max_states: int | None = None
     """Label a random subset of this many dataset states (recorded), for slow teachers."""

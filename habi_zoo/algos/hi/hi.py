@@ -146,12 +146,14 @@ class HI(OfflineAlgorithm):
             raise RuntimeError("HI needs a teacher to label its dataset: HI(policy, dataset, teacher=...)")
         transition_states = data.obs_index  # the states actions are taken in
         chosen = select_states(len(transition_states), cfg.max_states, cfg.label_seed)
-        settings = {
+        settings: dict[str, Any] = {
             "n": cfg.label_candidates,
             "stored": cfg.label_stored,
             "max_states": cfg.max_states,
             "seed": cfg.label_seed,
         }
+        if self._label_choice() != "best":  # the caches of argmax labels keep their keys
+            settings["choice"] = self._label_choice()
         key = cache_key(teacher_fingerprint(self.teacher), data.checksum, settings)
         return LabelingJob(
             data.observations,
@@ -161,7 +163,12 @@ class HI(OfflineAlgorithm):
             cfg.label_batch_size,
             self.label_cache / key if self.label_cache is not None and key is not None else None,
             cfg.label_seed,
+            self._label_choice(),
         )
+
+    def _label_choice(self) -> str:
+        """Which teacher candidate is a state's a* (labeling's ``choice``)."""
+        return "rule" if self.config.label_target == "rule" else "best"
 
     def label(self, progress: bool = True, workers: int | None = None, address: str | None = None) -> Labels:
         """Label the dataset's states with the teacher (cached and resumable); returns the labels.
@@ -179,7 +186,7 @@ class HI(OfflineAlgorithm):
         self.teacher_rule = {
             "teacher_sampler": settings() if callable(settings) else None,
             "candidates": job.n_candidates,
-            "best": "argmax of the teacher's values",
+            "best": "argmax of the teacher's values" if job.choice == "best" else "the teacher's own rule (choose)",
         }
         self.labels = label_states(
             self.teacher,
@@ -192,6 +199,7 @@ class HI(OfflineAlgorithm):
             folder.name if folder is not None else None,
             progress,
             seed=job.seed,
+            choice=job.choice,
         )
         self._train = None
         return self.labels
@@ -278,6 +286,7 @@ class HI(OfflineAlgorithm):
             None,
             progress=False,
             seed=cfg.label_seed + 1_000_000 * number,
+            choice=self._label_choice(),
         )
         self.visits = visits.extended(states, labels)
         self._train = None

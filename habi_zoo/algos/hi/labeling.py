@@ -28,6 +28,11 @@ class Teacher(Protocol):
     def propose(self, obs_batch: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]: ...
 
 
+LABEL_CHOICES = ("best", "rule")
+"""Which candidate is a state's a*: "best", the highest-valued; "rule", the one the teacher's own
+decision rule keeps (its ``choose(values) -> (B,)`` indices, e.g. DQL's softmax draw)."""
+
+
 @dataclass(frozen=True)
 class Labels:
     """Teacher labels for S states (observation units, action units)."""
@@ -54,6 +59,7 @@ class LabelingJob:
     batch_size: int
     folder: Path | None
     seed: int
+    choice: str = "best"
 
     def missing_chunks(self) -> list[int]:
         """Numbers of the chunks not in the cache yet (all of them without a cache)."""
@@ -110,13 +116,27 @@ def cached_chunk(path: Path | None, rows: np.ndarray) -> dict[str, np.ndarray] |
 
 
 def label_chunk(
-    teacher: Teacher, states: np.ndarray, rows: np.ndarray, n_candidates: int, n_stored: int, seed: int | None
+    teacher: Teacher,
+    states: np.ndarray,
+    rows: np.ndarray,
+    n_candidates: int,
+    n_stored: int,
+    seed: int | None,
+    choice: str = "best",
 ) -> dict[str, np.ndarray]:
-    """Ask the teacher about ``states[rows]``: best action and value, the first n_stored candidates.
+    """Ask the teacher about ``states[rows]``: a* (the candidate ``choice`` names, one of
+    :data:`LABEL_CHOICES`) and its value, and the first n_stored candidates.
 
     With a ``seed``, a teacher that has ``set_random_seed`` is reseeded first, so a chunk's labels
     do not depend on which process labels it or in what order.
     """
+    if choice not in LABEL_CHOICES:
+        raise ValueError(f"choice must be one of {', '.join(LABEL_CHOICES)}, got {choice!r}")
+    choose = getattr(teacher, "choose", None)
+    if choice == "rule" and not callable(choose):
+        raise ValueError(
+            f"labels by the teacher's own rule need a teacher with choose(values); {type(teacher).__name__} has none"
+        )
     if seed is not None and hasattr(teacher, "set_random_seed"):
         teacher.set_random_seed(seed)
     actions, values = teacher.propose(states[rows], n_candidates)
@@ -126,7 +146,7 @@ def label_chunk(
             f"teacher.propose returned actions {actions.shape} and values {values.shape}; "
             f"expected ({len(rows)}, {n_candidates}, act_dim) and ({len(rows)}, {n_candidates})"
         )
-    best = values.argmax(axis=1)
+    best = np.asarray(choose(values), np.int64) if choice == "rule" and callable(choose) else values.argmax(axis=1)
     take = np.arange(len(rows))
     return {
         "state_index": rows,
@@ -154,8 +174,10 @@ def label_states(
     cache_key: str | None,
     progress: bool = True,
     seed: int | None = None,
+    choice: str = "best",
 ) -> Labels:
-    """Label ``states[state_index]`` with the teacher, chunk by chunk, resuming from the cache.
+    """Label ``states[state_index]`` with the teacher, chunk by chunk, resuming from the cache;
+    ``choice`` as in :func:`label_chunk`.
 
     Chunk k is labeled with the teacher reseeded to ``seed + k`` when ``seed`` is given.
     """
@@ -168,7 +190,9 @@ def label_states(
         path = chunk_path(folder, number) if folder is not None else None
         part = cached_chunk(path, rows)
         if part is None:
-            part = label_chunk(teacher, states, rows, n_candidates, n_stored, None if seed is None else seed + number)
+            part = label_chunk(
+                teacher, states, rows, n_candidates, n_stored, None if seed is None else seed + number, choice
+            )
             if path is not None:
                 save_chunk(path, part)
         parts.append(part)

@@ -30,7 +30,9 @@ def _label_shard(
     for number, rows in chunks:
         if cached_chunk(chunk_path(folder, number), rows) is not None:  # done by an earlier attempt
             continue
-        part = label_chunk(teacher, states, rows, job["n_candidates"], job["n_stored"], job["seed"] + number)
+        part = label_chunk(
+            teacher, states, rows, job["n_candidates"], job["n_stored"], job["seed"] + number, job["choice"]
+        )
         save_chunk(chunk_path(folder, number), part)
     return len(chunks)
 
@@ -52,7 +54,13 @@ def label_on_ray(job: LabelingJob, teacher_source: str, workers: int | None = No
     job.folder.mkdir(parents=True, exist_ok=True)
     chunks = label_chunks(job.state_index, job.batch_size)
     shards = [[(k, chunks[k]) for k in missing[w::workers]] for w in range(workers)]
-    settings = {"folder": str(job.folder), "n_candidates": job.n_candidates, "n_stored": job.n_stored, "seed": job.seed}
+    settings = {
+        "folder": str(job.folder),
+        "n_candidates": job.n_candidates,
+        "n_stored": job.n_stored,
+        "seed": job.seed,
+        "choice": job.choice,
+    }
     states = ray.put(job.states)
     remote = ray.remote(num_cpus=1, max_retries=3)(_label_shard)
     return int(sum(ray.get([remote.remote(teacher_source, states, shard, settings) for shard in shards if shard])))

@@ -148,6 +148,23 @@ def test_mean_selection_decides_the_mean_of_the_candidates() -> None:
     assert not np.allclose(model.predict(obs, deterministic=True)[0], decided)
 
 
+def test_choose_applies_the_models_own_selection_to_given_values() -> None:
+    model = DQL("MlpPolicy", dict_dataset(), seed=0, n_candidates=4, **TINY)
+    values = np.tile(np.array([[0.0, 3.0, 1.0, 2.0]], np.float32), (2000, 1))
+    model.selection = "argmax"
+    assert np.all(model.choose(values) == 1)
+    model.selection = "softmax"  # temperature 1: index k drawn with probability e^v_k / sum_j e^v_j
+    picked = np.bincount(model.choose(values), minlength=4) / len(values)
+    np.testing.assert_allclose(picked, np.exp([0.0, 3.0, 1.0, 2.0]) / np.exp([0.0, 3.0, 1.0, 2.0]).sum(), atol=0.04)
+    model.set_random_seed(5)
+    first = model.choose(values)
+    model.set_random_seed(5)
+    np.testing.assert_array_equal(model.choose(values), first)  # drawn with the model's generator
+    model.selection = "mean"
+    with pytest.raises(ValueError, match="label_target=mean"):
+        model.choose(values)
+
+
 def test_the_critic_runs_only_where_it_chooses(monkeypatch: pytest.MonkeyPatch) -> None:
     model = DQL("MlpPolicy", dict_dataset(), seed=0, n_candidates=6, **TINY)
     obs = {"observation": np.zeros((2, 3)), "desired_goal": np.ones((2, 2))}

@@ -200,12 +200,22 @@ class TwoModeTeacher:
         return actions, actions[..., 0].copy()
 
 
-@pytest.mark.parametrize(("label_target", "expected"), [("best", 0.6), ("mean", 0.0)])
-def test_a_habit_imitates_the_teachers_best_or_mean_candidate(label_target: str, expected: float) -> None:
+class ContraryTeacher(TwoModeTeacher):
+    """A TwoModeTeacher whose own decision rule keeps its lowest-valued candidate (-0.6)."""
+
+    def fingerprint(self) -> str:
+        return "contrary-teacher-v1"
+
+    def choose(self, values: np.ndarray) -> np.ndarray:
+        return values.argmin(axis=1)
+
+
+@pytest.mark.parametrize(("label_target", "expected"), [("best", 0.6), ("rule", -0.6), ("mean", 0.0)])
+def test_a_habit_imitates_the_teachers_best_chosen_or_mean_candidate(label_target: str, expected: float) -> None:
     habit = HI(
         "MlpPolicy",
         bandit_dataset(1000),
-        teacher=TwoModeTeacher(),
+        teacher=ContraryTeacher(),
         seed=0,
         label_cache=None,
         **{**BANDIT_HI, "label_candidates": 8, "label_stored": 8, "label_target": label_target},
@@ -213,6 +223,31 @@ def test_a_habit_imitates_the_teachers_best_or_mean_candidate(label_target: str,
     habit.learn(1000, log_interval=0)
     samples, _ = habit.sample_actions(np.random.default_rng(3).normal(size=(50, 1)).astype(np.float32), 64)
     assert abs(float(samples.mean()) - expected) < 0.1  # the prior's samples, before the critic chooses
+
+
+def test_labels_by_the_teachers_rule_are_cached_apart_and_need_its_choose(tmp_path: Path) -> None:
+    settings = {**TINY_HI, "label_candidates": 8, "label_stored": 8, "max_states": 200}
+    best = HI("MlpPolicy", bandit_dataset(1000), teacher=ContraryTeacher(), label_cache=tmp_path, **settings)
+    rule = HI(
+        "MlpPolicy",
+        bandit_dataset(1000),
+        teacher=ContraryTeacher(),
+        label_cache=tmp_path,
+        **{**settings, "label_target": "rule"},
+    )
+    best_labels, rule_labels = best.label(progress=False), rule.label(progress=False)
+    np.testing.assert_array_equal(best_labels.best_values, best_labels.values.max(axis=1))
+    np.testing.assert_array_equal(rule_labels.best_values, rule_labels.values.min(axis=1))  # not the cached argmax
+    assert rule.teacher_rule is not None and "own rule" in rule.teacher_rule["best"]
+    without = HI(
+        "MlpPolicy",
+        bandit_dataset(1000),
+        teacher=TwoModeTeacher(),
+        label_cache=None,
+        **{**settings, "label_target": "rule"},
+    )
+    with pytest.raises(ValueError, match="choose"):
+        without.label(progress=False)
 
 
 def test_labels_are_cached_resumable_and_subsettable(tmp_path: Path) -> None:
@@ -285,7 +320,7 @@ def test_ablation_options_and_errors(tmp_path: Path) -> None:
         HI("MlpPolicy", bandit_dataset(50), teacher=42)
     with pytest.raises(RuntimeError, match="needs a teacher"):
         HI("MlpPolicy", bandit_dataset(50), **TINY_HI).learn(1)
-    with pytest.raises(ValueError, match="label_target must be one of best, mean, got 'median'"):
+    with pytest.raises(ValueError, match="label_target must be one of best, rule, mean, got 'median'"):
         HI("MlpPolicy", bandit_dataset(50), teacher=teacher, label_target="median")
 
 

@@ -1391,33 +1391,34 @@ checkpoints:
     dataset_id: habi-zoo/hopper/medium-expert-v0
     teacher: dql-hopper-medium-expert
     file: hi-hopper-medium-expert.zip
-    sha256: d4c3a537e2c070b9616235ef5024f872b028cb7f3fef05344617932ef46cc9b5
+    sha256: 5c8c5d29ee754df83556e4186f34ee59d1bb55b9e049e97d8a079ac77aae7fbc
     bundled_path: zoo/hi-hopper-medium-expert.zip
     budget:
-      gradient_steps: 40000
+      gradient_steps: 30000
       paper_gradient_steps: 1000000
       profile: cpu
-      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread, beside two jobs
       teacher: dql-hopper-medium-expert
       hyperparameters:
         beta_learning_rate: 0.02
         label_stored: 10
         max_states: 100000
-        visit_episodes: 20
-        visit_every: 2000
         visit_rounds: 19
-      train_wall_time_s: 1572.8
+        visit_every: 2000
+        visit_episodes: 20
+        label_target: rule
+      train_wall_time_s: 1748
     results:
-      normalized_score: 1.282
-      normalized_score_se: 0.004
-      paper_score: 1.282
-      paper_score_se: 0.004
+      normalized_score: 111.725
+      normalized_score_se: 0.499
+      paper_score: 111.725
+      paper_score_se: 0.499
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 21.451
-      return_se: 0.137
+      mean_return: 3615.895
+      return_se: 16.255
       success_rate: null
       episodes: 100
-      decisions_per_second: 10384.8
+      decisions_per_second: 6399.6
       seed: 0
       n_envs: 10
       deterministic: true
@@ -1426,6 +1427,25 @@ checkpoints:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/hopper/medium-expert-v0
+      n1:
+        normalized_score: 112.134
+        normalized_score_se: 0.055
+        paper_score: 112.134
+        paper_score_se: 0.055
+        paper_metric: D4RL's references (d4rl/infos.py)
+        mean_return: 3629.208
+        return_se: 1.795
+        success_rate: null
+        episodes: 100
+        decisions_per_second: 15652.3
+        seed: 0
+        n_envs: 10
+        deterministic: true
+        noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/hopper/medium-expert-v0
   hi-halfcheetah-medium:
     algo: hi
     task: halfcheetah-medium

@@ -63,9 +63,13 @@ kitchen-partial-scripted: *dv_taught_kitchen
 kitchen-mixed-scripted: *dv_taught_kitchen
 
 # Locomotion CPU profile: label a recorded random subset of 100,000 states (20k steps of batch 256
-# see each about 50 times) with 50 DQL candidates each.
+# see each about 50 times) with 50 DQL candidates each. a* is the candidate the teacher's own rule
+# keeps (label_target: rule; the paper's argmax where the teacher decides by argmax): the
+# hopper-medium-expert teacher decides by softmax at 111.1 and by argmax at 1.3 (10 episodes), and
+# its habit of argmax labels fell like the argmax (1.3), of its rule's labels it scores 111.7 (N=5,
+# 100 episodes, 30,000 steps; docs/results.md).
 halfcheetah-medium: &dql_taught_locomotion
-  cpu: {n_timesteps: 20000, beta_learning_rate: 0.02, max_states: 100000}
+  cpu: {n_timesteps: 20000, beta_learning_rate: 0.02, max_states: 100000, label_target: rule}
 # hopper-medium adds the teacher's labels of the habit's own states (visit_rounds, not in the paper):
 # a hopper habit of dataset labels alone falls (23.1 against its teacher's 65.5; all 999,000 states
 # 23.5), with 19 rounds of 20 episodes and 40k steps it scores 54.9 (docs/results.md).
@@ -76,6 +80,7 @@ hopper-medium: &dql_taught_hopper
     n_timesteps: 40000
     beta_learning_rate: 0.02
     max_states: 100000
+    label_target: rule
     visit_rounds: 19
     visit_every: 2000
     visit_episodes: 20

@@ -1020,7 +1020,7 @@ checkpoints:
     dataset_id: habi-zoo/pointmaze/umaze-v2
     teacher: dql-maze2d-umaze
     file: hi-dql-maze2d-umaze.zip
-    sha256: cbfff78ee4e491a395b296eed06a1dc07e0d2dafaacdc6de8d43208f92c95348
+    sha256: 8e2ae40e16889f5e737a3f85bd12460cfa9fa382b5d04f459690f0fe48eb30ec
     bundled_path: zoo/hi-dql-maze2d-umaze.zip
     budget:
       gradient_steps: 20000
@@ -1029,19 +1029,21 @@ checkpoints:
       labeled_states: 100000
       teacher_candidates: 50
       stored_candidates: 20
+      label_target: rule
       seed: 0
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread, beside two jobs
+      train_wall_time_s: 675
     results:
-      normalized_score: 4.302
-      normalized_score_se: 1.769
-      paper_score: 5.753
-      paper_score_se: 3.758
+      normalized_score: 15.073
+      normalized_score_se: 1.596
+      paper_score: 102.906
+      paper_score_se: 7.551
       paper_metric: steps after the first arrival, on D4RL maze2d-umaze-v1's references
-      mean_return: 22.49
-      return_se: 3.622
-      success_rate: 0.34
+      mean_return: 44.55
+      return_se: 3.269
+      success_rate: 0.73
       episodes: 100
-      decisions_per_second: 8223.5
+      decisions_per_second: 6344.4
       seed: 0
       n_envs: 10
       deterministic: true
@@ -1050,7 +1052,25 @@ checkpoints:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/pointmaze/umaze-v2
-      note: CPU budget, habitized from the bundled dql-maze2d-umaze; evaluated with --episodes 100 --n-envs 10
+      n1:
+        normalized_score: 15.61
+        normalized_score_se: 1.393
+        paper_score: 89.993
+        paper_score_se: 6.259
+        paper_metric: steps after the first arrival, on D4RL maze2d-umaze-v1's references
+        mean_return: 45.65
+        return_se: 2.854
+        success_rate: 0.84
+        episodes: 100
+        decisions_per_second: 15265.7
+        seed: 0
+        n_envs: 10
+        deterministic: true
+        noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/pointmaze/umaze-v2
   hi-maze2d-medium:
     algo: hi
     task: maze2d-medium

@@ -30,10 +30,12 @@ runs:
       online-softmax: {inference_actor: online, selection: softmax}
     # hi.yml's maze2d and kitchen recipes are for DV teachers, whose plans cost: a DQL teacher
     # labels 100,000 states x 50 candidates in minutes. Maze habits keep 128-wide nets, like their
-    # 3x128 teachers (the bundled hi-dql-maze2d-medium/-large: same scores as 256, faster decisions)
+    # 3x128 teachers (the bundled hi-dql-maze2d-medium/-large: same scores as 256, faster decisions),
+    # and take a* by the teacher's own rule (label_target: rule; under the umaze teacher's softmax a
+    # 256-wide habit scored 15.1 against 4.3 for argmax labels, docs/results.md)
     habit:
       n_timesteps: 20000
-      hyperparameters: &dql_habit {max_states: 100000, label_candidates: 50, label_stored: 20, visit_rounds: 0, latent_dim: 128, hidden_size: 128}
+      hyperparameters: &dql_habit {max_states: 100000, label_candidates: 50, label_stored: 20, visit_rounds: 0, latent_dim: 128, hidden_size: 128, label_target: rule}
   - {<<: *dql_maze, task: maze2d-large}
   - {<<: *dql_maze, task: maze2d-umaze}
   - &dql_kitchen
@@ -55,7 +57,7 @@ runs:
     habit:
       n_timesteps: 100000
       select_every: 20000
-      hyperparameters: {<<: *dql_habit, max_states: null, label_candidates: 1, label_stored: 1, decoder_layers: 2}
+      hyperparameters: {<<: *dql_habit, max_states: null, label_candidates: 1, label_stored: 1, label_target: best, decoder_layers: 2}
   - <<: *dql_kitchen
     task: kitchen-mixed-scripted
     rules: {ema-argmax: {inference_actor: ema, selection: argmax}, online-softmax: {inference_actor: online, selection: softmax}, ema-single: {inference_actor: ema, n_candidates: 1}}

@@ -146,7 +146,12 @@ def label_chunk(
             f"teacher.propose returned actions {actions.shape} and values {values.shape}; "
             f"expected ({len(rows)}, {n_candidates}, act_dim) and ({len(rows)}, {n_candidates})"
         )
-    best = np.asarray(choose(values), np.int64) if choice == "rule" and callable(choose) else values.argmax(axis=1)
+    best = values.argmax(axis=1) if choose is None or choice == "best" else np.asarray(choose(values), np.int64)
+    if best.shape != (len(rows),) or best.min(initial=0) < 0 or best.max(initial=0) >= n_candidates:
+        raise ValueError(
+            f"teacher.choose returned {best.shape} indices in [{best.min(initial=0)}, {best.max(initial=0)}]; "
+            f"expected ({len(rows)},) indices in [0, {n_candidates - 1}]"
+        )
     take = np.arange(len(rows))
     return {
         "state_index": rows,

@@ -248,6 +248,13 @@ def test_labels_by_the_teachers_rule_are_cached_apart_and_need_its_choose(tmp_pa
     )
     with pytest.raises(ValueError, match="choose"):
         without.label(progress=False)
+    broken = ContraryTeacher()
+    broken.choose = lambda values: values.argmin(axis=1)[:-1]  # type: ignore[method-assign]
+    wrong = HI(
+        "MlpPolicy", bandit_dataset(1000), teacher=broken, label_cache=None, **{**settings, "label_target": "rule"}
+    )
+    with pytest.raises(ValueError, match=r"expected \(\d+,\) indices in"):
+        wrong.label(progress=False)
 
 
 def test_labels_are_cached_resumable_and_subsettable(tmp_path: Path) -> None:

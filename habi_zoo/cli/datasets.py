@@ -1,4 +1,4 @@
-"""``habi-zoo datasets {list,info,generate,train-ant,sample}``."""
+"""``habi-zoo datasets {list,info,generate,train-ant,bundle-ant,sample}``."""
 
 from __future__ import annotations
 
@@ -17,7 +17,14 @@ from habi_zoo.data.minari_io import (
 )
 from habi_zoo.data.tasks import TASKS, UnknownTaskError, get_task
 from habi_zoo.datagen.by_task import CannotGenerate, generation_lock, generator_family, kitchen_level
-from habi_zoo.datagen.goal_ant import GoalAntRecipe, train_goal_ant
+from habi_zoo.datagen.goal_ant import (
+    GoalAntRecipe,
+    bundle_goal_ant_run,
+    bundled_recipe,
+    same_settings,
+    train_goal_ant,
+)
+from habi_zoo.datagen.goal_ant_file import bundled_goal_ant_path, read_goal_ant_file
 from habi_zoo.datagen.kitchen import KitchenRecipe, generate_kitchen
 from habi_zoo.datagen.locomotion import LocomotionRecipe, generate_locomotion, parse_dataset_name, work_root
 from habi_zoo.datagen.pointmaze import PointMazeRecipe, generate_pointmaze
@@ -112,6 +119,20 @@ def build_parser() -> argparse.ArgumentParser:
     ant.add_argument("--eval-every", type=_positive_int, default=None, help="gradient steps between evaluations")
     ant.add_argument("--work-dir", default=None, help="folder of the run (default: the SAC runs' folder)")
     ant.add_argument("--experts-dir", default=None, help="folder of DLR-RM/rl-trained-agents (for --residual-scale)")
+    ant.add_argument(
+        "--bundled",
+        default=None,
+        help="without a run folder, go on from this goal-ant file (default: the checkout's "
+        "zoo/datagen/goal-ant-seed<SEED>.zip when it was trained with these settings)",
+    )
+    ant.add_argument("--no-bundled", action="store_true", help="without a run folder, start from scratch")
+    bundle_ant = sub.add_parser(
+        "bundle-ant",
+        help="write a train-ant run's weights and record as a goal-ant file (no replay buffer, no pickle)",
+    )
+    bundle_ant.add_argument("--seed", type=int, default=0)
+    bundle_ant.add_argument("--work-dir", default=None, help="folder of the run (default: the SAC runs' folder)")
+    bundle_ant.add_argument("--out", default=None, help="the file (default: zoo/datagen/goal-ant-seed<SEED>.zip)")
     sample = sub.add_parser(
         "sample",
         help="collect a small dataset in a task's real env with random actions "
@@ -242,11 +263,37 @@ def _cmd_train_ant(args: argparse.Namespace) -> int:
     }
     recipe = GoalAntRecipe(seed=args.seed, **overrides)
     work_dir = Path(args.work_dir) if args.work_dir else work_root()
-    _, progress = train_goal_ant(recipe, work_dir, experts_dir=Path(args.experts_dir) if args.experts_dir else None)
+    experts_dir = Path(args.experts_dir) if args.experts_dir else None
+    _, progress = train_goal_ant(recipe, work_dir, experts_dir=experts_dir, bundled=_bundled_start(args, recipe))
     steps = f"{progress.gradient_steps} gradient steps, {progress.env_steps} env steps"
     print(f"{recipe.run_name()} in {work_dir}: {steps}")
     for evaluation in progress.evaluations:
         print(json.dumps(evaluation))
+    return 0
+
+
+def _bundled_start(args: argparse.Namespace, recipe: GoalAntRecipe) -> Path | None:
+    """The goal-ant file a run without a folder goes on from: ``--bundled``, else the checkout's own
+    when its settings are the recipe's."""
+    if args.no_bundled:
+        return None
+    if args.bundled:
+        return Path(args.bundled)
+    default = bundled_goal_ant_path(recipe.seed)
+    if not default.is_file():
+        return None
+    if not same_settings(bundled_recipe(default), recipe):
+        print(f"{default} was trained with other settings: a run without a folder starts from scratch")
+        return None
+    return default
+
+
+def _cmd_bundle_ant(args: argparse.Namespace) -> int:
+    folder = (Path(args.work_dir) if args.work_dir else work_root()) / GoalAntRecipe(seed=args.seed).run_name()
+    out = Path(args.out) if args.out else bundled_goal_ant_path(args.seed)
+    path = bundle_goal_ant_run(folder, out)
+    record, _ = read_goal_ant_file(path)
+    print(f"wrote {path} ({path.stat().st_size / 1e6:.2f} MB): {record['gradient_steps']} gradient steps of {folder}")
     return 0
 
 
@@ -267,6 +314,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _cmd_generate(args)
         if args.action == "train-ant":
             return _cmd_train_ant(args)
+        if args.action == "bundle-ant":
+            return _cmd_bundle_ant(args)
         return _cmd_sample(args)
     except (UnknownTaskError, FileNotFoundError, FileExistsError, ValueError, RuntimeError) as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -20,8 +20,10 @@ Two departures, both recorded in the recipe:
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
+import zipfile
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -36,10 +38,12 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.noise import NormalActionNoise
 
+from habi_zoo.common.checkpoint import CONFIG_MEMBER, CheckpointError, load_state_strict
 from habi_zoo.datagen.ant_route import MazeRoute
 from habi_zoo.datagen.ant_state import UPRIGHT_MIN, body_yaw, upright
 from habi_zoo.datagen.ant_steering import SteeredAnt, SteeringSettings
 from habi_zoo.datagen.experts import default_experts_dir
+from habi_zoo.datagen.goal_ant_file import read_goal_ant_file, write_goal_ant_file
 from habi_zoo.datagen.sac_medium import BUFFER_FILE, MODEL_FILE, PROGRESS_FILE, RunProgress, save_checkpoint
 
 GOAL_ANT_OBS_DIM = 29
@@ -167,8 +171,10 @@ class GoalAntProgress(RunProgress):
     env_steps: int = 0
     train_seconds: float = 0.0
     """Wall-clock seconds of training (evaluations included) over every segment of the run."""
-    evaluations: list[dict[str, float]] = field(default_factory=list)
+    evaluations: list[dict[str, Any]] = field(default_factory=list)
     """``{"gradient_steps", "env_steps", "train_seconds", **goal_reach_rate(...)}`` per evaluation."""
+    bundle_starts: list[int] = field(default_factory=list)
+    """Gradient steps at which the run went on from a bundled file, its replay buffer refilled."""
 
 
 class GoalPolicy(Protocol):
@@ -265,11 +271,90 @@ def goal_policy(
     return RunnerGoalPolicy(runner, SacGoalPolicy(model), recipe.residual_scale)
 
 
-def load_goal_policy(snapshot: Path, experts_dir: Path | None = None) -> GoalPolicy:
-    """The policy of a run's snapshot (``<run>/snapshots/step-*.zip``), under its run's recipe."""
-    recipe = recipe_of(GoalAntProgress.load(snapshot.parent.parent).recipe)
+def load_goal_policy(path: Path, experts_dir: Path | None = None) -> GoalPolicy:
+    """The policy of a run's snapshot (``<run>/snapshots/step-*.zip``) or of a bundled goal-ant file
+    (:func:`bundle_goal_ant`), under its run's recipe."""
+    if _is_bundled_file(path):
+        record, tensors = read_goal_ant_file(path)
+        recipe = recipe_of(record["recipe"])
+        runner = load_runner(experts_dir) if recipe.residual_scale else None
+        single = dataclasses.replace(recipe, n_envs=1, buffer_size=1)
+        model = _model_with_weights(single, _vec_env(single, runner), tensors, str(path))
+        return goal_policy(model, recipe, runner)
+    recipe = recipe_of(GoalAntProgress.load(path.parent.parent).recipe)
     runner = load_runner(experts_dir) if recipe.residual_scale else None
-    return goal_policy(SAC.load(snapshot, device="cpu"), recipe, runner)
+    return goal_policy(SAC.load(path, device="cpu"), recipe, runner)
+
+
+def _is_bundled_file(path: Path) -> bool:
+    """A habi-zoo checkpoint zip (``config.json`` + safetensors), not a Stable-Baselines3 one."""
+    try:
+        with zipfile.ZipFile(path) as zf:
+            return CONFIG_MEMBER in zf.namelist()
+    except (zipfile.BadZipFile, OSError) as exc:
+        raise CheckpointError(f"{path} is not a readable goal-ant snapshot or bundled file: {exc}") from exc
+
+
+def bundle_goal_ant(model: SAC, progress: GoalAntProgress, path: Path) -> Path:
+    """Write ``model``'s actor, critics and entropy coefficient with ``progress``'s record to ``path``."""
+    tensors = {
+        f"policy.{name}": value
+        for name, value in model.policy.state_dict().items()
+        if not name.startswith("critic_target.")
+    }
+    if model.log_ent_coef is not None:
+        tensors["log_ent_coef"] = model.log_ent_coef.detach().clone()
+    return write_goal_ant_file(path, asdict(progress), tensors)
+
+
+def bundle_goal_ant_run(folder: Path, path: Path) -> Path:
+    """:func:`bundle_goal_ant` of the last checkpoint of the run in ``folder``."""
+    if not (folder / PROGRESS_FILE).is_file():
+        raise FileNotFoundError(f"{folder} holds no goal-ant run ({PROGRESS_FILE} missing)")
+    progress = GoalAntProgress.load(folder)
+    return bundle_goal_ant(SAC.load(folder / MODEL_FILE, device="cpu"), progress, path)
+
+
+def bundled_recipe(path: Path) -> GoalAntRecipe:
+    """The recipe a bundled goal-ant file was trained under."""
+    record, _ = read_goal_ant_file(path)
+    return recipe_of(record["recipe"])
+
+
+def same_settings(first: GoalAntRecipe, second: GoalAntRecipe) -> bool:
+    """Whether two recipes train alike: everything but the cap (``gradient_steps``) equal."""
+    return dataclasses.replace(first, gradient_steps=1) == dataclasses.replace(second, gradient_steps=1)
+
+
+def _model_with_weights(recipe: GoalAntRecipe, env: Any, tensors: dict[str, torch.Tensor], source: str) -> SAC:
+    """A new model of ``recipe`` holding a bundled file's weights; its target critics copy its critics."""
+    model = _new_model(recipe, env)
+    policy_tensors = {
+        name.removeprefix("policy."): value for name, value in tensors.items() if name.startswith("policy.")
+    }
+    load_state_strict(model.policy, policy_tensors, source, omitted=("critic_target",))
+    model.critic_target.load_state_dict(model.critic.state_dict())
+    if model.log_ent_coef is not None:
+        if "log_ent_coef" not in tensors:
+            raise CheckpointError(f"{source}: a recipe with ent_coef={recipe.ent_coef!r} needs log_ent_coef")
+        with torch.no_grad():
+            model.log_ent_coef.copy_(tensors["log_ent_coef"])
+    return model
+
+
+def _refill_replay_buffer(model: SAC, env_steps: int) -> None:
+    """Play the model's own noisy policy for ``env_steps`` env steps into its (empty) replay buffer.
+
+    A run started from a bundled file has no replay buffer; uniform noise (a fresh run's warm-up)
+    would fill it with data far from the policy it goes on training.
+    """
+    assert model.env is not None
+    model._last_obs = model.env.reset()  # type: ignore[assignment]
+    for _ in range(math.ceil(env_steps / model.n_envs)):
+        action, buffer_action = model._sample_action(0, model.action_noise, model.n_envs)
+        new_obs, rewards, dones, infos = model.env.step(action)
+        model.num_timesteps += model.n_envs
+        model._store_transition(model.replay_buffer, buffer_action, new_obs, rewards, dones, infos)  # type: ignore[arg-type]
 
 
 def recipe_of(saved: dict[str, Any]) -> GoalAntRecipe:
@@ -280,11 +365,11 @@ def recipe_of(saved: dict[str, Any]) -> GoalAntRecipe:
     return GoalAntRecipe(**{**saved, "net_arch": tuple(saved["net_arch"])})
 
 
-def goal_reach_rate(policy: GoalPolicy, episodes: int, seed: int, max_steps: int = 500) -> dict[str, float]:
+def goal_reach_rate(policy: GoalPolicy, episodes: int, seed: int, max_steps: int = 500) -> dict[str, float | None]:
     """Single-goal episodes (goals at 2-8 m in evenly spread directions), ended at ``MAZE_SWITCH_RADIUS``.
 
     Returns the fraction that reached the goal within
-    ``max_steps``, the fraction that fell, the mean steps of those that reached it, and the mean
+    ``max_steps``, the fraction that fell, the mean steps of those that reached it (None if none), and the mean
     metres by which the episodes closed their distance to the goal (a signal before any success).
     """
     env = GoalReachAnt(goal_threshold=MAZE_SWITCH_RADIUS, continuing_task=False, terminate_on_fall=True)
@@ -309,7 +394,7 @@ def goal_reach_rate(policy: GoalPolicy, episodes: int, seed: int, max_steps: int
     return {
         "success": reached / episodes,
         "fell": fell / episodes,
-        "mean_steps": float(np.mean(steps)) if steps else float("nan"),
+        "mean_steps": float(np.mean(steps)) if steps else None,
         "mean_closed_m": float(np.mean(closed)),
     }
 
@@ -398,10 +483,14 @@ def train_goal_ant(
     experts_dir: Path | None = None,
     verbose: bool = True,
     on_step: Callable[[int], None] | None = None,
+    bundled: Path | None = None,
 ) -> tuple[SAC, GoalAntProgress]:
     """Train (or resume) the goal-reaching ant of ``recipe`` under ``work_root``, to its cap.
 
-    A run resumes under the same settings; only its cap (``gradient_steps``) may change.
+    A run resumes from its folder under the same settings; only its cap (``gradient_steps``) may
+    change. Without a folder, a ``bundled`` file of the same settings (:func:`bundle_goal_ant`)
+    starts it where that file's run stopped: its weights and record, new optimizers and target
+    critics, and a replay buffer refilled with ``learning_starts`` env steps of its own policy.
 
     ``on_step(n)`` is called after each env step with the gradient steps so far (tests use it to
     interrupt a run). A resumed run restarts its envs' episodes.
@@ -412,22 +501,36 @@ def train_goal_ant(
     runner = load_runner(experts_dir) if recipe.residual_scale else None
     if (folder / PROGRESS_FILE).is_file():
         progress = GoalAntProgress.load(folder)
-        saved = asdict(recipe_of(progress.recipe))
-        wanted = asdict(recipe)
-        if {k: v for k, v in saved.items() if k != "gradient_steps"} != {
-            k: v for k, v in wanted.items() if k != "gradient_steps"
-        }:
+        if not same_settings(recipe_of(progress.recipe), recipe):
             raise ValueError(
                 f"the goal-ant run in {folder} was started with other settings ({progress.recipe}); "
                 f"these are {asdict(recipe)}. Delete the folder or use the same settings to resume it."
             )
-        progress.recipe = wanted  # the cap may move: it decides when the run stops, not how it trains
+        progress.recipe = asdict(recipe)  # the cap may move: it decides when the run stops, not how it trains
         model = SAC.load(folder / MODEL_FILE, env=_vec_env(recipe, runner), device="cpu")
         model.load_replay_buffer(folder / BUFFER_FILE)
         model._last_obs = None  # saved with the model; None forces a fresh reset
         if verbose:
             print(
                 f"[{recipe.run_name()}] resuming at {progress.gradient_steps} gradient steps from {folder}", flush=True
+            )
+    elif bundled is not None:
+        record, tensors = read_goal_ant_file(bundled)
+        if not same_settings(recipe_of(record["recipe"]), recipe):
+            raise ValueError(
+                f"the bundled goal-ant {bundled} was trained with other settings ({record['recipe']}); "
+                f"these are {asdict(recipe)}. Use its settings, or start without it."
+            )
+        progress = GoalAntProgress(**{**record, "recipe": asdict(recipe)})
+        progress.bundle_starts.append(progress.gradient_steps)
+        model = _model_with_weights(recipe, _vec_env(recipe, runner), tensors, str(bundled))
+        model._n_updates, model.num_timesteps = progress.gradient_steps, progress.env_steps
+        started = time.perf_counter()
+        _refill_replay_buffer(model, recipe.learning_starts)
+        progress.train_seconds += time.perf_counter() - started
+        if verbose:
+            print(
+                f"[{recipe.run_name()}] going on at {progress.gradient_steps} gradient steps from {bundled}", flush=True
             )
     else:
         progress = GoalAntProgress(recipe=asdict(recipe))

@@ -160,3 +160,21 @@ def test_train_ant_trains_then_resumes_its_run_to_a_higher_cap(tmp_path: Path) -
     ]
     other = run_cli(tmp_path, "datasets", "train-ant", "--seed", "0", "--n-envs", "3", "--work-dir", str(tmp_path))
     assert other.returncode == 2 and "other settings" in other.stderr
+
+
+def test_a_bundled_train_ant_run_goes_on_in_a_new_folder(tmp_path: Path) -> None:
+    tiny = ("--n-envs", "2", "--net-arch", "16", "16", "--learning-starts", "64", "--eval-every", "10")
+    first_dir, second_dir, bundled = tmp_path / "first", tmp_path / "second", tmp_path / "goal-ant.zip"
+    trained = run_cli(tmp_path, "datasets", "train-ant", "--gradient-steps", "10", *tiny, "--work-dir", str(first_dir))
+    assert trained.returncode == 0, trained.stderr
+    written = run_cli(tmp_path, "datasets", "bundle-ant", "--work-dir", str(first_dir), "--out", str(bundled))
+    assert written.returncode == 0, written.stderr
+    assert "10 gradient steps" in written.stdout and bundled.is_file()
+    again = run_cli(
+        tmp_path, "datasets", "train-ant", "--gradient-steps", "20", *tiny, "--work-dir", str(second_dir),
+        "--bundled", str(bundled),
+    )  # fmt: skip
+    assert again.returncode == 0, again.stderr
+    assert "going on at 10 gradient steps" in again.stdout and "20 gradient steps" in again.stdout
+    missing = run_cli(tmp_path, "datasets", "bundle-ant", "--work-dir", str(tmp_path / "none"))
+    assert missing.returncode != 0 and "holds no goal-ant run" in missing.stderr

@@ -16,11 +16,14 @@ from habi_zoo.datagen.goal_ant import (
     RunnerGoalPolicy,
     RunnerResidual,
     SacGoalPolicy,
+    bundle_goal_ant,
+    bundle_goal_ant_run,
     goal_reach_rate,
     load_goal_policy,
     recipe_of,
     train_goal_ant,
 )
+from habi_zoo.datagen.goal_ant_file import read_goal_ant_file
 from habi_zoo.envs.make_env import make_env
 from tests.datagen.experts import EXPERTS, needs_trpo
 
@@ -110,6 +113,43 @@ def test_a_run_killed_mid_way_resumes_from_its_folder_and_trains_nothing_twice(t
     assert progress.env_steps <= TINY.learning_starts + TINY.n_envs * (TINY.gradient_steps + 2)
     with pytest.raises(ValueError, match="other settings"):
         train_goal_ant(GoalAntRecipe(**{**TINY.__dict__, "gamma": 0.9}), tmp_path, verbose=False)
+
+
+def test_a_run_without_its_folder_goes_on_from_its_bundled_file(tmp_path: Path) -> None:
+    half = GoalAntRecipe(**{**TINY.__dict__, "gradient_steps": TINY.eval_every})
+    trained, trained_progress = train_goal_ant(half, tmp_path / "first", verbose=False)
+    bundled = bundle_goal_ant_run(tmp_path / "first" / TINY.run_name(), tmp_path / "goal-ant.zip")
+    record, tensors = read_goal_ant_file(bundled)
+    assert record["gradient_steps"] == TINY.eval_every and record["evaluations"] == trained_progress.evaluations
+    assert not any(".critic_target." in name for name in tensors) and "log_ent_coef" in tensors
+
+    # at the bundled cap nothing trains: the model holds the file's weights and a refilled buffer
+    model, progress = train_goal_ant(half, tmp_path / "second", verbose=False, bundled=bundled)
+    for name in trained.policy.state_dict():
+        # the target critics, left out of the file, start again as copies of the critics
+        expected = trained.policy.state_dict()[name.replace("critic_target.", "critic.")]
+        torch.testing.assert_close(model.policy.state_dict()[name], expected, rtol=0, atol=0)
+    torch.testing.assert_close(model.log_ent_coef, trained.log_ent_coef, rtol=0, atol=0)
+    assert model.replay_buffer.size() * TINY.n_envs == TINY.learning_starts
+    assert progress.bundle_starts == [TINY.eval_every]
+    assert progress.env_steps == trained_progress.env_steps + TINY.learning_starts
+
+    # with a higher cap it trains on from there, its curve continued
+    model, progress = train_goal_ant(TINY, tmp_path / "third", verbose=False, bundled=bundled)
+    assert model._n_updates == TINY.gradient_steps
+    assert [e["gradient_steps"] for e in progress.evaluations] == [30, 60]
+    assert progress.evaluations[0] == trained_progress.evaluations[0]
+    with pytest.raises(ValueError, match="other settings"):
+        train_goal_ant(GoalAntRecipe(**{**TINY.__dict__, "tau": 0.5}), tmp_path / "fourth", bundled=bundled)
+
+
+def test_a_bundled_file_acts_as_the_model_it_was_written_from(tmp_path: Path) -> None:
+    model, progress = train_goal_ant(TINY, tmp_path, verbose=False)
+    bundled = bundle_goal_ant(model, progress, tmp_path / "goal-ant.zip")
+    obs, _ = GoalReachAnt().reset(seed=3)
+    np.testing.assert_array_equal(load_goal_policy(bundled)(obs), SacGoalPolicy(model)(obs))
+    with pytest.raises(FileNotFoundError, match="holds no goal-ant run"):
+        bundle_goal_ant_run(tmp_path / "elsewhere", tmp_path / "other.zip")
 
 
 def _turning_runner(state: np.ndarray) -> np.ndarray:
@@ -222,5 +262,5 @@ def test_an_ant_that_does_nothing_reaches_no_goal_and_closes_no_distance() -> No
 
     score = goal_reach_rate(Idle(), episodes=3, seed=0, max_steps=30)
     assert calls == [1, 1, 1]
-    assert score["success"] == 0.0 and score["fell"] == 0.0 and math.isnan(score["mean_steps"])
+    assert score["success"] == 0.0 and score["fell"] == 0.0 and score["mean_steps"] is None
     assert abs(score["mean_closed_m"]) < 0.2

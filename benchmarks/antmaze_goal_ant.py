@@ -2,8 +2,8 @@
 
 Open space: ``goal_reach_rate`` (goals 2-8 m away in evenly spread directions, 500 steps, success
 within 0.45 m). Mazes: the ant follows the depth-first-search route (``GoalAntFollower``, Minari's
-switch radius 0.45) over ``--pairs`` random (start, goal) pairs (reset seeds 0..pairs-1) of
-AntMaze_Medium-v4 and AntMaze_Large-v4, 1,000 steps each.
+switch radius 0.45; ``--planner shortest`` for the fewest cells) over ``--pairs`` random (start,
+goal) pairs (reset seeds 0..pairs-1) of AntMaze_Medium-v4 and AntMaze_Large-v4, 1,000 steps each.
 
     python -m benchmarks.antmaze_goal_ant --model RUN/snapshots/step-00050000.zip --pairs 50
     python -m benchmarks.antmaze_goal_ant --runner --pairs 50   # the steered TRPO runner alone
@@ -27,6 +27,7 @@ from habi_zoo.datagen.goal_ant import (
     load_goal_policy,
     load_runner,
 )
+from habi_zoo.datagen.pointmaze import PLANNERS
 from habi_zoo.envs.make_env import make_env
 
 MAZES = ("antmaze-medium-play", "antmaze-large-play")
@@ -35,21 +36,23 @@ MAZES = ("antmaze-medium-play", "antmaze-large-play")
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     source = parser.add_mutually_exclusive_group(required=True)
-    source.add_argument("--model", type=Path, help="a goal-ant run's snapshot (RUN/snapshots/step-*.zip)")
+    source.add_argument("--model", type=Path, help="a goal-ant snapshot (RUN/snapshots/step-*.zip) or bundled file")
     source.add_argument("--runner", action="store_true", help="the steered TRPO runner alone")
     parser.add_argument("--open-episodes", type=int, default=40)
     parser.add_argument("--pairs", type=int, default=50)
+    parser.add_argument("--planner", choices=PLANNERS, default="dfs", help="the route's cell planner (default dfs)")
     parser.add_argument("--out", type=Path, default=None, help="also write the results as JSON")
     args = parser.parse_args()
     torch.set_num_threads(1)
     policy = load_goal_policy(args.model) if args.model is not None else RunnerGoalPolicy(load_runner(None))
-    results: dict[str, object] = {"source": str(args.model) if args.model else "steered TRPO"}
+    results: dict[str, object] = {"source": str(args.model) if args.model else "steered TRPO", "planner": args.planner}
     results["open_space"] = goal_reach_rate(policy, args.open_episodes, seed=20_000)
     print(f"open space, {args.open_episodes} goals: {results['open_space']}", flush=True)
     if args.pairs:
         for task in MAZES:
             env: Any = make_env(task)  # an AntMaze, not a vector env
-            runs = [run_to_goal(env, GoalAntFollower(env.unwrapped.maze, policy), seed) for seed in range(args.pairs)]
+            follower = GoalAntFollower(env.unwrapped.maze, policy, planner=args.planner)
+            runs = [run_to_goal(env, follower, seed) for seed in range(args.pairs)]
             env.close()
             reached = [r.success_step for r in runs if r.success_step is not None]
             results[task] = {

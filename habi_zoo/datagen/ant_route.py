@@ -1,8 +1,8 @@
 """Routes through an AntMaze: the planner's cell path as waypoints, and one episode of a follower.
 
-A route is the depth-first-search path of the maze2d regeneration (Minari's planner), from the
-ant's cell to the goal's: the centres of the cells between, then the goal itself. A waypoint is
-passed once the ant is within the switch radius of it.
+A route is the cell path of the maze2d regeneration's planner (depth-first, Minari's; or
+breadth-first, the fewest cells) from the ant's cell to the goal's: the centres of the cells
+between, then the goal itself. A waypoint is passed once the ant is within the switch radius of it.
 """
 
 from __future__ import annotations
@@ -13,17 +13,20 @@ from typing import Any, Protocol
 import numpy as np
 
 from habi_zoo.datagen.ant_state import UPRIGHT_MIN, upright
-from habi_zoo.datagen.pointmaze import Cell, dfs_path
+from habi_zoo.datagen.pointmaze import PLANNERS, Cell, cell_path
 
 
 class MazeRoute:
     """The waypoints, in (x, y) metres, from a start to a goal of gymnasium-robotics' ``Maze``."""
 
-    def __init__(self, maze: Any, switch_radius: float) -> None:
+    def __init__(self, maze: Any, switch_radius: float, planner: str = "dfs") -> None:
         if switch_radius <= 0:
             raise ValueError(f"switch_radius must be positive, got {switch_radius}")
+        if planner not in PLANNERS:
+            raise ValueError(f"planner must be one of {PLANNERS}, got {planner!r}")
         self.maze = maze
         self.switch_radius = switch_radius
+        self.planner = planner
         self.goal_xy: np.ndarray | None = None
         self.waypoints: list[np.ndarray] = []
 
@@ -34,7 +37,7 @@ class MazeRoute:
     def plan(self, here_xy: np.ndarray, goal_xy: np.ndarray) -> None:
         """Replace the waypoints by the cell path from ``here_xy`` to ``goal_xy`` (each (2,))."""
         here, goal = self._cell(here_xy), np.array(goal_xy, dtype=np.float64)
-        path = dfs_path(self.maze.maze_map, here, self._cell(goal))
+        path = cell_path(self.maze.maze_map, here, self._cell(goal), self.planner)
         cells, cell = [], here
         while cell in path:
             cell = path[cell]

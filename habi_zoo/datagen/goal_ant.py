@@ -555,8 +555,10 @@ class GoalAntFollower:
 
     recoveries = 0
 
-    def __init__(self, maze: Any, policy: GoalPolicy, switch_radius: float = MAZE_SWITCH_RADIUS):
-        self.route = MazeRoute(maze, switch_radius)
+    def __init__(
+        self, maze: Any, policy: GoalPolicy, switch_radius: float = MAZE_SWITCH_RADIUS, planner: str = "dfs"
+    ) -> None:
+        self.route = MazeRoute(maze, switch_radius, planner)
         self.policy = policy
 
     def _policy_input(self, obs: dict[str, np.ndarray]) -> np.ndarray:

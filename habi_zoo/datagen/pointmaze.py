@@ -33,11 +33,23 @@ _DFS_MOVES: tuple[tuple[int, int], ...] = ((0, 1), (0, -1), (-1, 0), (1, 0))
 Cell = tuple[int, int]
 
 
+PLANNERS = ("dfs", "shortest")
+"""Cell planners: Farama's depth-first search (Minari's maze recipes), or breadth-first (fewest cells)."""
+
+
 def dfs_path(maze_map: list[list[Any]], start: Cell, goal: Cell) -> dict[Cell, Cell]:
     """Depth-first search from ``start`` to ``goal`` over free cells.
 
     Returns the path as ``{cell: next cell}``; empty when ``start == goal``.
     """
+    return cell_path(maze_map, start, goal, "dfs")
+
+
+def cell_path(maze_map: list[list[Any]], start: Cell, goal: Cell, planner: str) -> dict[Cell, Cell]:
+    """The ``planner``'s (one of :data:`PLANNERS`) path from ``start`` to ``goal`` over free cells,
+    as ``{cell: next cell}``; empty when ``start == goal``. ``shortest`` passes the fewest cells."""
+    if planner not in PLANNERS:
+        raise ValueError(f"planner must be one of {PLANNERS}, got {planner!r}")
 
     def free(cell: Cell) -> bool:
         row, col = cell
@@ -45,7 +57,7 @@ def dfs_path(maze_map: list[list[Any]], start: Cell, goal: Cell) -> dict[Cell, C
 
     frontier, explored, parent = [start], {start}, {}
     while frontier:
-        cell = frontier.pop()
+        cell = frontier.pop() if planner == "dfs" else frontier.pop(0)
         if cell == goal:
             break
         for d_row, d_col in _DFS_MOVES:

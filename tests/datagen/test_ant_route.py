@@ -5,10 +5,11 @@ from habi_zoo.datagen.ant_route import MazeRoute
 from habi_zoo.envs.make_env import make_env
 
 
-def test_the_plan_is_a_chain_of_neighbouring_free_cells_ending_at_the_goal() -> None:
+@pytest.mark.parametrize("planner", ["dfs", "shortest"])
+def test_the_plan_is_a_chain_of_neighbouring_free_cells_ending_at_the_goal(planner: str) -> None:
     env = make_env("antmaze-medium-play")
     maze = env.unwrapped.maze
-    route = MazeRoute(maze, switch_radius=0.45)
+    route = MazeRoute(maze, switch_radius=0.45, planner=planner)
     obs, _ = env.reset(seed=3)
     route.plan(obs["achieved_goal"], obs["desired_goal"])
     cells = [tuple(int(v) for v in maze.cell_xy_to_rowcol(w)) for w in route.waypoints]
@@ -43,4 +44,19 @@ def test_a_route_needs_a_plan_and_a_positive_radius() -> None:
         MazeRoute(env.unwrapped.maze, switch_radius=0.0)
     with pytest.raises(RuntimeError, match="plan a route"):
         MazeRoute(env.unwrapped.maze, switch_radius=0.45).waypoint(np.zeros(2))
+    env.close()
+
+
+def test_shortest_routes_through_the_large_maze_are_never_longer_and_often_shorter() -> None:
+    env = make_env("antmaze-large-play")
+    depth_first, shortest = (MazeRoute(env.unwrapped.maze, 0.45, planner) for planner in ("dfs", "shortest"))
+    lengths = []
+    for seed in range(10):
+        obs, _ = env.reset(seed=seed)
+        for route in (depth_first, shortest):
+            route.plan(obs["achieved_goal"], obs["desired_goal"])
+        lengths.append((len(depth_first.waypoints), len(shortest.waypoints)))
+    assert all(fewest <= dfs for dfs, fewest in lengths) and any(fewest < dfs for dfs, fewest in lengths)
+    with pytest.raises(ValueError, match="planner must be one of"):
+        MazeRoute(env.unwrapped.maze, 0.45, "astar")
     env.close()

@@ -7,7 +7,7 @@ import pytest
 
 from habi_zoo.data.minari_io import is_local
 from habi_zoo.data.tasks import POINTMAZE_EVAL_MAPS
-from habi_zoo.datagen.pointmaze import PointMazeRecipe, WaypointController, dfs_path, generate_pointmaze
+from habi_zoo.datagen.pointmaze import PointMazeRecipe, WaypointController, cell_path, dfs_path, generate_pointmaze
 from habi_zoo.datagen.staging import STAGING_DIRNAME, DatasetExistsError
 from habi_zoo.envs import make_env
 
@@ -22,6 +22,16 @@ def test_dfs_path_walks_the_u() -> None:
         walked.append(cell)
     assert walked == [(3, 1), (3, 2), (3, 3), (2, 3), (1, 3), (1, 2), (1, 1)]
     assert dfs_path(UMAZE, (1, 1), (1, 1)) == {}
+
+
+def test_the_shortest_planner_passes_the_fewest_cells_where_depth_first_wanders() -> None:
+    open_room = [[1, 1, 1, 1, 1], [1, 0, 0, 0, 1], [1, 0, 0, 0, 1], [1, 0, 0, 0, 1], [1, 1, 1, 1, 1]]
+    start, goal = (1, 1), (1, 3)
+    assert len(cell_path(open_room, start, goal, "shortest")) == 2  # straight along the top row
+    assert len(cell_path(open_room, start, goal, "dfs")) > 2
+    assert cell_path(open_room, start, goal, "dfs") == dfs_path(open_room, start, goal)
+    with pytest.raises(ValueError, match="planner must be one of"):
+        cell_path(open_room, start, goal, "astar")
 
 
 def test_dfs_path_rejects_unreachable_goals() -> None:

@@ -14,12 +14,11 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 import torch
 
-from habi_zoo.datagen.ant_route import run_to_goal
+from habi_zoo.datagen.ant_route import random_pairs_env, run_to_goal
 from habi_zoo.datagen.goal_ant import (
     GoalAntFollower,
     RunnerGoalPolicy,
@@ -28,7 +27,6 @@ from habi_zoo.datagen.goal_ant import (
     load_runner,
 )
 from habi_zoo.datagen.pointmaze import PLANNERS
-from habi_zoo.envs.make_env import make_env
 
 MAZES = ("antmaze-medium-play", "antmaze-large-play")
 
@@ -50,7 +48,7 @@ def main() -> None:
     print(f"open space, {args.open_episodes} goals: {results['open_space']}", flush=True)
     if args.pairs:
         for task in MAZES:
-            env: Any = make_env(task)  # an AntMaze, not a vector env
+            env = random_pairs_env(task)
             follower = GoalAntFollower(env.unwrapped.maze, policy, planner=args.planner)
             runs = [run_to_goal(env, follower, seed) for seed in range(args.pairs)]
             env.close()

@@ -25,10 +25,9 @@ import gymnasium as gym
 import numpy as np
 
 from habi_zoo.datagen.ant_expert import AntExpert
-from habi_zoo.datagen.ant_route import run_to_goal
+from habi_zoo.datagen.ant_route import random_pairs_env, run_to_goal
 from habi_zoo.datagen.ant_steering import AntWaypointController, SteeredAnt, SteeringSettings
 from habi_zoo.datagen.experts import default_experts_dir
-from habi_zoo.envs.make_env import make_env
 
 HEADINGS_DEG = (-135, -90, -45, 45, 90, 135, 180)
 TURN_RATES_DEG = (5.0, 10.0, 20.0)
@@ -87,7 +86,7 @@ def turn_overshoots(expert: AntExpert, seeds: int) -> list[dict[str, float]]:
 
 
 def maze_runs(expert: AntExpert, task: str, pairs: int, settings: SteeringSettings) -> dict[str, object]:
-    env = make_env(task)
+    env = random_pairs_env(task)
     controller = AntWaypointController(env.unwrapped.maze, expert, settings, np.random.default_rng(0))
     runs = [run_to_goal(env, controller, seed) for seed in range(pairs)]
     env.close()

@@ -16,6 +16,7 @@ from habi_zoo.data.minari_io import (
     list_local_ids,
 )
 from habi_zoo.data.tasks import TASKS, UnknownTaskError, get_task
+from habi_zoo.datagen.antmaze import AntMazeRecipe, generate_antmaze
 from habi_zoo.datagen.by_task import CannotGenerate, generation_lock, generator_family, kitchen_level
 from habi_zoo.datagen.goal_ant import (
     GoalAntRecipe,
@@ -27,7 +28,7 @@ from habi_zoo.datagen.goal_ant import (
 from habi_zoo.datagen.goal_ant_file import bundled_goal_ant_path, read_goal_ant_file
 from habi_zoo.datagen.kitchen import KitchenRecipe, generate_kitchen
 from habi_zoo.datagen.locomotion import LocomotionRecipe, generate_locomotion, parse_dataset_name, work_root
-from habi_zoo.datagen.pointmaze import PointMazeRecipe, generate_pointmaze
+from habi_zoo.datagen.pointmaze import PLANNERS, PointMazeRecipe, generate_pointmaze
 from habi_zoo.datagen.sample import collect_sample_dataset
 from habi_zoo.datagen.staging import remove_stale_staging
 
@@ -68,6 +69,11 @@ def build_parser() -> argparse.ArgumentParser:
         "--episodes", type=_positive_int, default=None, help="episodes to write (default 200 complete, 600 otherwise)"
     )
     kitchen.add_argument("--noise", type=float, default=None, help="std of the action noise (default 0.1)")
+    antmaze = gen.add_argument_group("antmaze-* (Minari's recipe, driven by habi-zoo's goal-reaching ant)")
+    antmaze.add_argument(
+        "--goal-ant", default=None, help="the goal-ant file (default: the checkout's zoo/datagen/goal-ant-seed0.zip)"
+    )
+    antmaze.add_argument("--planner", choices=PLANNERS, default=None, help="the route's cell planner (default dfs)")
     loco = gen.add_argument_group("locomotion (D4RL's procedure: SAC medium, its replay buffer, TQC expert)")
     loco.add_argument("--sac-seed", type=int, default=None, help="seed of the medium SAC run (default 0)")
     loco.add_argument(
@@ -190,7 +196,30 @@ def _cmd_generate(args: argparse.Namespace) -> int:
             return _cmd_generate_locomotion(args)
         if family == "kitchen":
             return _cmd_generate_kitchen(args)
+        if family == "antmaze":
+            return _cmd_generate_antmaze(args)
         return _cmd_generate_pointmaze(args)
+
+
+def _cmd_generate_antmaze(args: argparse.Namespace) -> int:
+    task = get_task(args.task)
+    remove_stale_staging()
+    overrides = {
+        key: value
+        for key, value in (("steps", args.steps), ("seed", args.seed), ("planner", args.planner))
+        if value is not None
+    }
+    recipe = AntMazeRecipe(ref_episodes=args.ref_episodes, **overrides)
+    dataset_id = generate_antmaze(
+        task.name,
+        recipe,
+        goal_ant=Path(args.goal_ant) if args.goal_ant else None,
+        experts_dir=Path(args.experts_dir) if args.experts_dir else None,
+        progress=not args.no_progress,
+        overwrite=args.overwrite,
+    )
+    print(f"wrote {dataset_id} to {datasets_root() / dataset_id}")
+    return _cmd_info(dataset_id, as_json=False)
 
 
 def _cmd_generate_pointmaze(args: argparse.Namespace) -> int:

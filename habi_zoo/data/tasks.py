@@ -1,8 +1,8 @@
 """The task table: every task of the Habi paper's tables and how habi-zoo gets its data.
 
 A task is the paper's name for a (dataset, evaluation environment) pair, e.g. ``maze2d-umaze``.
-Each entry records the official Minari dataset id, the id of the dataset habi-zoo regenerates
-where that can be done faithfully, the evaluation environment (id, kwargs, horizon), the
+Each entry records the official Minari dataset id, the id of the dataset habi-zoo makes for it
+where it can (``data_status`` says how), the evaluation environment (id, kwargs, horizon), the
 observation keys a policy sees, and where the reference scores for normalization come from.
 """
 
@@ -90,7 +90,8 @@ class Task:
     official_id: str | None
     """Minari id of the D4RL-equivalent dataset, or None when Minari publishes none."""
     regenerated_id: str | None
-    """Id of the dataset habi-zoo regenerates faithfully, or None when that is impossible here."""
+    """Id of the dataset habi-zoo makes for the task (``data_status`` says how it differs from the
+    official one), or None when that is impossible here."""
     eval_env_id: str
     eval_env_kwargs: MappingProxyType[str, Any]
     horizon: int
@@ -262,23 +263,42 @@ _ANTMAZE_ENVS = {
 }
 
 
+_R = "r"
+
+
+def _with_reset_cell(maze_map: list[list[int | str]], cell: tuple[int, int]) -> list[list[int | str]]:
+    rows = [list(row) for row in maze_map]
+    rows[cell[0]][cell[1]] = _R
+    return rows
+
+
+ANTMAZE_EVAL_MAPS: dict[str, list[list[int | str]]] = {
+    size: _with_reset_cell(POINTMAZE_EVAL_MAPS[size], (1, 1)) for size in ("medium", "large")
+}
+"""Minari's antmaze eval maps: the pointmaze layouts with the start ("r") at (1, 1) and one goal ("g")."""
+
+
 def _antmaze_tasks() -> list[Task]:
     tasks = []
     for level, env_id in _ANTMAZE_ENVS.items():
-        kwargs = {"continuing_task": True, "reset_target": False, "max_episode_steps": 1000}
+        data_kwargs = {"continuing_task": True, "reset_target": False, "max_episode_steps": 1000}
+        eval_kwargs = {"maze_map": ANTMAZE_EVAL_MAPS[level.split("-")[0]], **data_kwargs}
         tasks.append(
             Task(
                 name=f"antmaze-{level}",
                 family="antmaze",
                 official_id=f"D4RL/antmaze/{level}-v1",
-                regenerated_id=None,
+                regenerated_id=f"habi-zoo/antmaze/{level}-v0",
                 eval_env_id=env_id,
-                eval_env_kwargs=_frozen(kwargs),
+                eval_env_kwargs=_frozen(eval_kwargs),
                 horizon=1000,
                 obs_keys=("observation", "desired_goal"),
                 reference_scores=ReferenceScores("D4RL: 0 and 1 (success)", 0.0, 1.0),
-                data_env_kwargs=_frozen(kwargs),
-                data_status="not possible offline: Farama's goal-reaching ant expert is unavailable",
+                data_env_kwargs=_frozen(data_kwargs),
+                data_status=(
+                    "generated here with Minari's antmaze recipe, driven by habi-zoo's own goal-reaching ant "
+                    "(Farama's is not published): not D4RL's data, scores not comparable with D4RL's antmaze"
+                ),
                 paper_scoring=PaperScoring("return", 0.0, 1.0, "success x 100", clip=(0.0, 1.0)),
             )
         )

@@ -10,10 +10,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Protocol
 
+import gymnasium as gym
 import numpy as np
 
+from habi_zoo.data.tasks import get_task
 from habi_zoo.datagen.ant_state import UPRIGHT_MIN, upright
 from habi_zoo.datagen.pointmaze import PLANNERS, Cell, cell_path
+from habi_zoo.envs import make_env as _registers_the_robotics_envs  # noqa: F401
 
 
 class MazeRoute:
@@ -80,6 +83,12 @@ class GoalRun:
     """The torso ended upside down (the ant cannot right itself)."""
     recoveries: int
     final_distance: float
+
+
+def random_pairs_env(task_name: str) -> Any:
+    """An antmaze task's data env: every reset draws a new (start, goal) pair (its eval env has one)."""
+    task = get_task(task_name)
+    return gym.make(task.eval_env_id, **task.data_env_kwargs)
 
 
 def run_to_goal(env: Any, controller: MazeFollower, seed: int, max_steps: int = 1000) -> GoalRun:

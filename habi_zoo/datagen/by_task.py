@@ -8,6 +8,7 @@ from contextlib import contextmanager
 
 from habi_zoo.data.minari_io import DatasetNotFoundError, datasets_root, resolve_dataset_id
 from habi_zoo.data.tasks import get_task
+from habi_zoo.datagen.antmaze import generate_antmaze
 from habi_zoo.datagen.kitchen import generate_kitchen
 from habi_zoo.datagen.locomotion import generate_locomotion, parse_dataset_name
 from habi_zoo.datagen.pointmaze import generate_pointmaze
@@ -19,14 +20,14 @@ class CannotGenerate(ValueError):
 
 
 def generator_family(name: str) -> str:
-    """``locomotion``, ``kitchen`` or ``maze2d``: the generator that writes ``name``'s data.
+    """``locomotion``, ``kitchen``, ``maze2d`` or ``antmaze``: the generator that writes ``name``'s data.
 
     ``name`` is a task or a locomotion dataset name (``hopper-expert``); raises CannotGenerate.
     """
     if parse_dataset_name(name) is not None:
         return "locomotion"
     task = get_task(name)
-    if task.family in ("kitchen", "maze2d") and task.regenerable:
+    if task.family in ("kitchen", "maze2d", "antmaze") and task.regenerable:
         return task.family
     reason = task.data_status if not task.regenerable else "its generator is not part of this release yet"
     raise CannotGenerate(f"cannot generate {task.name!r}: {reason}")
@@ -63,6 +64,8 @@ def _generate(name: str, family: str, progress: bool) -> str:
         return generate_locomotion(name, progress=progress)
     if family == "kitchen":
         return generate_kitchen(kitchen_level(name), progress=progress)
+    if family == "antmaze":
+        return generate_antmaze(name, progress=progress)
     return generate_pointmaze(get_task(name).name, progress=progress)
 
 

@@ -137,7 +137,7 @@ class WaypointController:
 
 
 def maze_of(env: Any) -> Any:
-    """The ``Maze`` of a (wrapped) pointmaze env."""
+    """The ``Maze`` of a (wrapped) pointmaze or antmaze env."""
     return env.unwrapped.maze
 
 

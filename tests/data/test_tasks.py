@@ -54,9 +54,17 @@ def test_maze2d_matches_minari_recipe() -> None:
     assert task.horizon == 600
 
 
+def test_antmaze_evaluates_from_one_start_to_one_goal_on_data_of_our_own() -> None:
+    task = get_task("antmaze-large-diverse")
+    assert task.regenerated_id == "habi-zoo/antmaze/large-diverse-v0" and "not D4RL's" in task.data_status
+    maze = task.eval_env_kwargs["maze_map"]
+    assert (maze[1][1], maze[7][9]) == ("r", "g") and "maze_map" not in task.data_env_kwargs
+    assert get_task("antmaze-medium-play").eval_env_kwargs["maze_map"][6][6] == "g"
+    assert task.data_env_kwargs["continuing_task"] is True and task.data_env_kwargs["reset_target"] is False
+
+
 def test_regenerable_status() -> None:
     assert not get_task("kitchen-partial").regenerable
-    assert not get_task("antmaze-large-diverse").regenerable
     assert get_task("hopper-medium-replay").regenerated_id == "habi-zoo/hopper/medium-replay-v0"
 
 

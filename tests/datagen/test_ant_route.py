@@ -1,13 +1,15 @@
+from typing import Any
+
 import numpy as np
 import pytest
 
-from habi_zoo.datagen.ant_route import MazeRoute
+from habi_zoo.datagen.ant_route import MazeRoute, random_pairs_env
 from habi_zoo.envs.make_env import make_env
 
 
 @pytest.mark.parametrize("planner", ["dfs", "shortest"])
 def test_the_plan_is_a_chain_of_neighbouring_free_cells_ending_at_the_goal(planner: str) -> None:
-    env = make_env("antmaze-medium-play")
+    env = random_pairs_env("antmaze-medium-play")
     maze = env.unwrapped.maze
     route = MazeRoute(maze, switch_radius=0.45, planner=planner)
     obs, _ = env.reset(seed=3)
@@ -22,7 +24,7 @@ def test_the_plan_is_a_chain_of_neighbouring_free_cells_ending_at_the_goal(plann
 
 
 def test_waypoints_are_dropped_once_passed_and_the_goal_is_kept() -> None:
-    env = make_env("antmaze-medium-play")
+    env = random_pairs_env("antmaze-medium-play")
     route = MazeRoute(env.unwrapped.maze, switch_radius=0.45)
     obs, _ = env.reset(seed=3)
     route.plan(obs["achieved_goal"], obs["desired_goal"])
@@ -39,7 +41,7 @@ def test_waypoints_are_dropped_once_passed_and_the_goal_is_kept() -> None:
 
 
 def test_a_route_needs_a_plan_and_a_positive_radius() -> None:
-    env = make_env("antmaze-medium-play")
+    env = random_pairs_env("antmaze-medium-play")
     with pytest.raises(ValueError, match="switch_radius"):
         MazeRoute(env.unwrapped.maze, switch_radius=0.0)
     with pytest.raises(RuntimeError, match="plan a route"):
@@ -48,7 +50,7 @@ def test_a_route_needs_a_plan_and_a_positive_radius() -> None:
 
 
 def test_shortest_routes_through_the_large_maze_are_never_longer_and_often_shorter() -> None:
-    env = make_env("antmaze-large-play")
+    env = random_pairs_env("antmaze-large-play")
     depth_first, shortest = (MazeRoute(env.unwrapped.maze, 0.45, planner) for planner in ("dfs", "shortest"))
     lengths = []
     for seed in range(10):
@@ -60,3 +62,16 @@ def test_shortest_routes_through_the_large_maze_are_never_longer_and_often_short
     with pytest.raises(ValueError, match="planner must be one of"):
         MazeRoute(env.unwrapped.maze, 0.45, "astar")
     env.close()
+
+
+def test_the_pairs_env_draws_new_pairs_where_the_eval_env_keeps_one() -> None:
+    def goal_cells(env: Any) -> set[tuple[int, int]]:
+        maze, cells = env.unwrapped.maze, set()
+        for seed in range(6):
+            obs, _ = env.reset(seed=seed)
+            cells.add(tuple(int(v) for v in maze.cell_xy_to_rowcol(obs["desired_goal"])))
+        env.close()
+        return cells
+
+    assert len(goal_cells(random_pairs_env("antmaze-medium-play"))) > 1
+    assert goal_cells(make_env("antmaze-medium-play")) == {(6, 6)}

@@ -16,8 +16,7 @@ def test_each_generable_name_has_its_generator_and_the_others_say_why_not() -> N
     assert generator_family("maze2d-large") == "maze2d"
     with pytest.raises(CannotGenerate, match="human VR demonstrations"):
         generator_family("kitchen-partial")
-    with pytest.raises(CannotGenerate, match="antmaze-medium-play"):
-        generator_family("antmaze-medium-play")
+    assert generator_family("antmaze-medium-play") == "antmaze"
     assert kitchen_level("kitchen-partial-scripted") == "partial"
 
 

@@ -44,8 +44,9 @@ def main() -> None:
     torch.set_num_threads(1)
     policy = load_goal_policy(args.model) if args.model is not None else RunnerGoalPolicy(load_runner(None))
     results: dict[str, object] = {"source": str(args.model) if args.model else "steered TRPO", "planner": args.planner}
-    results["open_space"] = goal_reach_rate(policy, args.open_episodes, seed=20_000)
-    print(f"open space, {args.open_episodes} goals: {results['open_space']}", flush=True)
+    if args.open_episodes:
+        results["open_space"] = goal_reach_rate(policy, args.open_episodes, seed=20_000)
+        print(f"open space, {args.open_episodes} goals: {results['open_space']}", flush=True)
     if args.pairs:
         for task in MAZES:
             env = random_pairs_env(task)

@@ -372,6 +372,8 @@ def goal_reach_rate(policy: GoalPolicy, episodes: int, seed: int, max_steps: int
     ``max_steps``, the fraction that fell, the mean steps of those that reached it (None if none), and the mean
     metres by which the episodes closed their distance to the goal (a signal before any success).
     """
+    if episodes < 1:
+        raise ValueError(f"episodes must be a positive integer, got {episodes}")
     env = GoalReachAnt(goal_threshold=MAZE_SWITCH_RADIUS, continuing_task=False, terminate_on_fall=True)
     rng = np.random.default_rng(seed)
     reached, fell, steps, closed = 0, 0, [], []

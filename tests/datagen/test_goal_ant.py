@@ -264,3 +264,5 @@ def test_an_ant_that_does_nothing_reaches_no_goal_and_closes_no_distance() -> No
     assert calls == [1, 1, 1]
     assert score["success"] == 0.0 and score["fell"] == 0.0 and score["mean_steps"] is None
     assert abs(score["mean_closed_m"]) < 0.2
+    with pytest.raises(ValueError, match="episodes must be a positive integer"):
+        goal_reach_rate(Idle(), episodes=0, seed=0)

@@ -59,6 +59,28 @@ def medium_small(datasets_root: Path) -> str:
     )
 
 
+@pytest.fixture(scope="session")
+def goal_ant_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A goal-ant file of ten gradient steps of plain SAC with tiny nets (no runner needed)."""
+    from habi_zoo.datagen.goal_ant import GoalAntRecipe, bundle_goal_ant, train_goal_ant
+
+    folder = tmp_path_factory.mktemp("goal-ant")
+    recipe = GoalAntRecipe(
+        gradient_steps=10, n_envs=2, net_arch=(16, 16), learning_starts=32, buffer_size=500, eval_every=10
+    )
+    model, progress = train_goal_ant(recipe, folder, verbose=False)
+    return bundle_goal_ant(model, progress, folder / "goal-ant.zip")
+
+
+@pytest.fixture(scope="session")
+def antmaze_small(datasets_root: Path, goal_ant_file: Path) -> str:
+    """habi-zoo/antmaze/medium-diverse-v0 with 600 steps of the recipe, driven by ``goal_ant_file``."""
+    from habi_zoo.datagen.antmaze import AntMazeRecipe, generate_antmaze
+
+    recipe = AntMazeRecipe(steps=600, episode_steps=200, chunk_steps=600, ref_episodes=1)
+    return generate_antmaze("antmaze-medium-diverse", recipe, goal_ant=goal_ant_file, progress=False)
+
+
 @pytest.fixture()
 def empty_root(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
     """A datasets folder of this test alone, with nothing in it."""

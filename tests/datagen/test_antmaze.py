@@ -8,22 +8,16 @@ import pytest
 from habi_zoo.data.minari_io import is_local
 from habi_zoo.data.tasks import ANTMAZE_EVAL_MAPS
 from habi_zoo.datagen.antmaze import AntMazeRecipe, EpisodeAwareFollower, generate_antmaze
-from habi_zoo.datagen.goal_ant import GoalAntFollower, GoalAntRecipe, bundle_goal_ant, train_goal_ant
+from habi_zoo.datagen.goal_ant import GoalAntFollower
 from habi_zoo.datagen.staging import STAGING_DIRNAME
 from habi_zoo.envs.make_env import make_env
 
-TINY_ANT = GoalAntRecipe(
-    gradient_steps=10, n_envs=2, net_arch=(16, 16), learning_starts=32, buffer_size=500, eval_every=10, eval_episodes=1
-)
 TINY = AntMazeRecipe(steps=60, episode_steps=25, chunk_steps=40, ref_episodes=1)
 
 
-@pytest.fixture(scope="module")
-def goal_ant(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A goal-ant file of a few gradient steps of plain SAC (no runner needed)."""
-    folder = tmp_path_factory.mktemp("goal-ant")
-    model, progress = train_goal_ant(TINY_ANT, folder, verbose=False)
-    return bundle_goal_ant(model, progress, folder / "goal-ant.zip")
+@pytest.fixture()
+def goal_ant(goal_ant_file: Path) -> Path:
+    return goal_ant_file
 
 
 def test_a_tiny_antmaze_dataset_loads_with_minari_and_recovers_its_envs(empty_root: Path, goal_ant: Path) -> None:
@@ -48,7 +42,7 @@ def test_a_tiny_antmaze_dataset_loads_with_minari_and_recovers_its_envs(empty_ro
     recipe = meta["habi_zoo_recipe"]
     assert recipe["generator"] == "antmaze" and recipe["action_noise"] == 0.2 and recipe["seed"] == 123
     assert recipe["goal_ant"]["sha256"] == hashlib.sha256(goal_ant.read_bytes()).hexdigest()
-    assert recipe["goal_ant"]["gradient_steps"] == TINY_ANT.gradient_steps
+    assert recipe["goal_ant"]["gradient_steps"] == 10
     assert "not D4RL's data" in meta["description"]
     env = dataset.recover_environment()
     assert env.spec.id == "AntMaze_Medium_Diverse_GR-v4" and env.spec.kwargs["continuing_task"] is True

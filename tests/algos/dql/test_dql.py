@@ -254,3 +254,20 @@ def test_tensorboard_and_stdout_logging(tmp_path: Path, capsys: pytest.CaptureFi
     assert list((tmp_path / "tiny_1").glob("events.out.tfevents.*"))
     out = capsys.readouterr().out
     assert "train/" in out and "critic_loss" in out
+
+
+def test_the_antmaze_recipe_trains_on_an_antmaze_dataset_and_decides_on_antmaze_observations(
+    antmaze_small: str, tmp_path: Path
+) -> None:
+    kwargs, _ = DQL.zoo_hyperparams("antmaze-medium-diverse", profile="paper")
+    assert kwargs["max_q_backup"] and kwargs["reward_mode"] == "cql_antmaze"
+    model = DQL("MlpPolicy", antmaze_small, seed=0, **{**kwargs, **TINY}).learn(20, log_interval=0)
+    assert all(torch.isfinite(p).all() for p in model.policy.parameters())
+    model.save(tmp_path / "dql-antmaze", inference_only=True)
+    loaded = DQL.load(tmp_path / "dql-antmaze.zip")
+    env = make_env("antmaze-medium-diverse")
+    obs, _ = env.reset(seed=0)
+    action, _ = loaded.predict(obs, deterministic=True)
+    assert action.shape == (8,) and np.all(np.abs(action) <= 1.0)
+    np.testing.assert_array_equal(action, model.predict(obs, deterministic=True)[0])
+    env.close()

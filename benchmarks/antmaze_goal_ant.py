@@ -1,9 +1,9 @@
 """Issue 26, route 2: how well a goal-reaching ant reaches goals, in open space and through AntMazes.
 
 Open space: ``goal_reach_rate`` (goals 2-8 m away in evenly spread directions, 500 steps, success
-within 0.45 m). Mazes: the ant follows the depth-first-search route (``GoalAntFollower``, Minari's
-switch radius 0.45; ``--planner shortest`` for the fewest cells) over ``--pairs`` random (start,
-goal) pairs (reset seeds 0..pairs-1) of AntMaze_Medium-v4 and AntMaze_Large-v4, 1,000 steps each.
+within 0.45 m). Mazes: the ant follows the route of the fewest cells (``GoalAntFollower``,
+Minari's switch radius 0.45; ``--planner dfs`` for Farama's depth-first search) over ``--pairs``
+random (start, goal) pairs (reset seeds 0..pairs-1) of AntMaze_Medium-v4 and AntMaze_Large-v4, 1,000 steps each.
 
     python -m benchmarks.antmaze_goal_ant --model RUN/snapshots/step-00050000.zip --pairs 50
     python -m benchmarks.antmaze_goal_ant --runner --pairs 50   # the steered TRPO runner alone
@@ -38,7 +38,9 @@ def main() -> None:
     source.add_argument("--runner", action="store_true", help="the steered TRPO runner alone")
     parser.add_argument("--open-episodes", type=int, default=40)
     parser.add_argument("--pairs", type=int, default=50)
-    parser.add_argument("--planner", choices=PLANNERS, default="dfs", help="the route's cell planner (default dfs)")
+    parser.add_argument(
+        "--planner", choices=PLANNERS, default="shortest", help="the route's cell planner (default: the fewest cells)"
+    )
     parser.add_argument("--out", type=Path, default=None, help="also write the results as JSON")
     args = parser.parse_args()
     torch.set_num_threads(1)

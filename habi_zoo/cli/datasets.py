@@ -73,7 +73,9 @@ def build_parser() -> argparse.ArgumentParser:
     antmaze.add_argument(
         "--goal-ant", default=None, help="the goal-ant file (default: the checkout's zoo/datagen/goal-ant-seed0.zip)"
     )
-    antmaze.add_argument("--planner", choices=PLANNERS, default=None, help="the route's cell planner (default dfs)")
+    antmaze.add_argument(
+        "--planner", choices=PLANNERS, default=None, help="the route's cell planner (default: shortest)"
+    )
     loco = gen.add_argument_group("locomotion (D4RL's procedure: SAC medium, its replay buffer, TQC expert)")
     loco.add_argument("--sac-seed", type=int, default=None, help="seed of the medium SAC run (default 0)")
     loco.add_argument(

@@ -6,9 +6,10 @@ The recipe (Farama's ``create_antmaze_dataset.py``, the published v1 datasets):
   ``AntMaze_Large-v4`` and ``AntMaze_Large_Diverse_GR-v4``, with ``continuing_task=True,
   reset_target=False`` and T=1000: 1M steps in 1,000 episodes that end only at the time limit,
   the first reset with seed 123 and each next one with the seed + 1;
-- a waypoint planner over maze cells (switch radius 0.45) steering a goal-reaching ant that sees
-  the 27-d ant state and the offset to its next waypoint; noise N(0, 0.2) per action dimension
-  from one legacy NumPy stream seeded 123, clipped to [-1, 1];
+- a waypoint planner over maze cells (switch radius 0.45; the fewest cells, as the Q-iteration
+  solver of Minari's current script, where its v1 datasets used depth-first search) steering a
+  goal-reaching ant that sees the 27-d ant state and the offset to its next waypoint; noise
+  N(0, 0.2) per action dimension from one legacy NumPy stream seeded 123, clipped to [-1, 1];
 - infos ``success``, ``qpos`` (15), ``qvel`` (14) and ``goal``; the env's sparse reward;
 - eval env: the single start/goal map of the task (``ANTMAZE_EVAL_MAPS``); ref_min from a random
   policy and ref_max from the noiseless follower (Minari computes both).
@@ -53,7 +54,9 @@ class AntMazeRecipe:
     seed: int = 123
     action_noise: float = 0.2
     switch_radius: float = MAZE_SWITCH_RADIUS
-    planner: str = "dfs"
+    planner: str = "shortest"
+    """The route's cell planner: the fewest cells (Minari's current script's Q-iteration routes), or
+    ``dfs`` (its v1 datasets' depth-first search), which sends the ant on detours."""
     chunk_steps: int = 200_000
     """Steps collected between writes to the dataset (Minari's checkpoint interval)."""
     ref_episodes: int = 100

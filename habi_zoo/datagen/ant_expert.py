@@ -15,6 +15,7 @@ from typing import Any
 
 import gymnasium as gym
 import numpy as np
+import torch
 from sb3_contrib import TRPO
 
 from habi_zoo.datagen.experts import require_experts_dir, zoo_custom_objects
@@ -110,8 +111,17 @@ class AntExpert:
         self.model = TRPO.load(self.path, custom_objects=zoo_custom_objects(obs_space, act_space), device="cpu")
 
     def __call__(self, state: np.ndarray) -> np.ndarray:
-        """(27,) ant state -> (8,) deterministic action in [-1, 1], float32."""
+        """(27,) ant state -> (8,) deterministic action in [-1, 1], float32.
+
+        The Gaussian's mean straight from the actor's layers: the same numbers as
+        ``self.model.predict(..., deterministic=True)`` without its per-call checks and
+        distribution objects, which cost more than the network.
+        """
         obs = np.zeros(ANT_V3_OBS_DIM)
         obs[:ANT_STATE_DIM] = state
-        action, _ = self.model.predict(self.normalize(obs), deterministic=True)
-        return np.clip(np.asarray(action, np.float32), -1.0, 1.0)
+        policy = self.model.policy
+        with torch.no_grad():
+            x = torch.as_tensor(self.normalize(obs), dtype=torch.float32)[None]
+            features = policy.pi_features_extractor(x)  # a Box: preprocessing is the float cast done here
+            mean = policy.action_net(policy.mlp_extractor.forward_actor(features))
+        return np.clip(mean.numpy()[0].astype(np.float32), -1.0, 1.0)

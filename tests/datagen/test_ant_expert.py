@@ -70,3 +70,8 @@ def test_a_zoo_layout_trpo_agent_acts_on_the_27d_ant_state(tmp_path: Path) -> No
     action = expert(np.zeros(27))
     assert action.shape == (8,) and action.dtype == np.float32
     assert np.all(np.abs(action) <= 1.0)
+    for state in np.random.default_rng(0).normal(size=(20, 27)):  # the very numbers of SB3's predict
+        obs = np.zeros(ANT_V3_OBS_DIM)
+        obs[:27] = state
+        predicted, _ = expert.model.predict(expert.normalize(obs), deterministic=True)
+        np.testing.assert_array_equal(expert(state), np.clip(predicted.astype(np.float32), -1.0, 1.0))

@@ -186,7 +186,8 @@ class GoalPolicy(Protocol):
 
 
 class SacGoalPolicy:
-    """The mean action of a SAC actor, calling the network directly (``predict`` costs more)."""
+    """The mean action of a SAC actor, tanh of its Gaussian's mean straight from its layers: the
+    numbers of ``predict(..., deterministic=True)`` without its distribution objects."""
 
     def __init__(self, model: SAC) -> None:
         self.policy = model.policy
@@ -195,8 +196,10 @@ class SacGoalPolicy:
         pass
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:
+        actor = self.policy.actor
         with torch.no_grad():
-            action = self.policy._predict(torch.as_tensor(obs, dtype=torch.float32)[None], deterministic=True)
+            features = actor.features_extractor(torch.as_tensor(obs, dtype=torch.float32)[None])
+            action = torch.tanh(actor.mu(actor.latent_pi(features)))
         return np.asarray(action.numpy()[0], dtype=np.float32)
 
 

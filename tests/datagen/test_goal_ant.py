@@ -204,6 +204,10 @@ def test_a_snapshot_loads_as_its_runs_policy(tmp_path: Path) -> None:
     policy.reset(obs)
     action = policy(obs)
     assert action.shape == (8,) and np.all(np.abs(action) <= 1.0)
+    model = policy.policy
+    for state in np.random.default_rng(0).normal(size=(10, GOAL_ANT_OBS_DIM)).astype(np.float32):
+        # predict's rescaling to the action box moves the last bits only
+        np.testing.assert_allclose(policy(state), model.predict(state, deterministic=True)[0], rtol=0, atol=1e-6)
 
 
 def test_the_maze_follower_shows_the_policy_the_offset_to_the_next_waypoint() -> None:

@@ -406,11 +406,12 @@ def goal_reach_rate(policy: GoalPolicy, episodes: int, seed: int, max_steps: int
 
 def _evaluate_and_checkpoint(
     model: SAC, recipe: GoalAntRecipe, folder: Path, progress: GoalAntProgress, policy: GoalPolicy
-) -> None:
-    """Evaluate the policy at its current gradient step (once), keep it as a snapshot, checkpoint."""
+) -> bool:
+    """Evaluate the policy at its current gradient step, keep it as a snapshot, checkpoint; False
+    (and nothing done) when that step was evaluated already."""
     progress.gradient_steps, progress.env_steps = model._n_updates, model.num_timesteps
     if progress.evaluations and progress.evaluations[-1]["gradient_steps"] >= model._n_updates:
-        return
+        return False
     score = goal_reach_rate(policy, recipe.eval_episodes, seed=10_000)
     progress.evaluations.append(
         {
@@ -423,6 +424,7 @@ def _evaluate_and_checkpoint(
     (folder / SNAPSHOT_DIR).mkdir(exist_ok=True)
     model.save(folder / SNAPSHOT_DIR / f"step-{model._n_updates:08d}.zip")
     save_checkpoint(model, folder, progress)
+    return True
 
 
 class _EvaluateAndCheckpoint(BaseCallback):
@@ -453,8 +455,8 @@ class _EvaluateAndCheckpoint(BaseCallback):
             self.on_step_hook(model._n_updates)
         if model._n_updates and model._n_updates % self.recipe.eval_every == 0:
             self.tick()
-            _evaluate_and_checkpoint(model, self.recipe, self.folder, self.progress, self.policy)
-            if self.verbose:
+            evaluated = _evaluate_and_checkpoint(model, self.recipe, self.folder, self.progress, self.policy)
+            if evaluated and self.verbose:
                 print(f"[{self.recipe.run_name()}] {self.progress.evaluations[-1]}", flush=True)
         return model._n_updates < self.recipe.gradient_steps
 

@@ -371,9 +371,9 @@ def recipe_of(saved: dict[str, Any]) -> GoalAntRecipe:
 def goal_reach_rate(policy: GoalPolicy, episodes: int, seed: int, max_steps: int = 500) -> dict[str, float | None]:
     """Single-goal episodes (goals at 2-8 m in evenly spread directions), ended at ``MAZE_SWITCH_RADIUS``.
 
-    Returns the fraction that reached the goal within
-    ``max_steps``, the fraction that fell, the mean steps of those that reached it (None if none), and the mean
-    metres by which the episodes closed their distance to the goal (a signal before any success).
+    Returns the fraction that reached the goal within ``max_steps``, the fraction that fell, the
+    mean steps of those that reached it (None if none did), and the mean metres by which the
+    episodes closed their distance to the goal (a signal before any success).
     """
     if episodes < 1:
         raise ValueError(f"episodes must be a positive integer, got {episodes}")

@@ -620,26 +620,30 @@ checkpoints:
     algo: dql
     task: antmaze-medium-play
     status: not_trained
-    dataset_id: D4RL/antmaze/medium-play-v1
-    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+    dataset_id: habi-zoo/antmaze/medium-play-v0
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
   dql-antmaze-medium-diverse:
     algo: dql
     task: antmaze-medium-diverse
     status: not_trained
-    dataset_id: D4RL/antmaze/medium-diverse-v1
-    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+    dataset_id: habi-zoo/antmaze/medium-diverse-v0
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
   dql-antmaze-large-play:
     algo: dql
     task: antmaze-large-play
     status: not_trained
-    dataset_id: D4RL/antmaze/large-play-v1
-    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+    dataset_id: habi-zoo/antmaze/large-play-v0
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
   dql-antmaze-large-diverse:
     algo: dql
     task: antmaze-large-diverse
     status: not_trained
-    dataset_id: D4RL/antmaze/large-diverse-v1
-    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+    dataset_id: habi-zoo/antmaze/large-diverse-v0
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
   dv-maze2d-umaze:
     algo: dv
     task: maze2d-umaze
@@ -950,26 +954,30 @@ checkpoints:
     algo: dv
     task: antmaze-medium-play
     status: not_trained
-    dataset_id: D4RL/antmaze/medium-play-v1
-    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+    dataset_id: habi-zoo/antmaze/medium-play-v0
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
   dv-antmaze-medium-diverse:
     algo: dv
     task: antmaze-medium-diverse
     status: not_trained
-    dataset_id: D4RL/antmaze/medium-diverse-v1
-    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+    dataset_id: habi-zoo/antmaze/medium-diverse-v0
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
   dv-antmaze-large-play:
     algo: dv
     task: antmaze-large-play
     status: not_trained
-    dataset_id: D4RL/antmaze/large-play-v1
-    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+    dataset_id: habi-zoo/antmaze/large-play-v0
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
   dv-antmaze-large-diverse:
     algo: dv
     task: antmaze-large-diverse
     status: not_trained
-    dataset_id: D4RL/antmaze/large-diverse-v1
-    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+    dataset_id: habi-zoo/antmaze/large-diverse-v0
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
   hi-maze2d-umaze:
     algo: hi
     task: maze2d-umaze
@@ -1919,27 +1927,31 @@ checkpoints:
     algo: hi
     task: antmaze-medium-play
     status: not_trained
-    dataset_id: D4RL/antmaze/medium-play-v1
+    dataset_id: habi-zoo/antmaze/medium-play-v0
     teacher: dql-antmaze-medium-play
-    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
   hi-antmaze-medium-diverse:
     algo: hi
     task: antmaze-medium-diverse
     status: not_trained
-    dataset_id: D4RL/antmaze/medium-diverse-v1
+    dataset_id: habi-zoo/antmaze/medium-diverse-v0
     teacher: dql-antmaze-medium-diverse
-    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
   hi-antmaze-large-play:
     algo: hi
     task: antmaze-large-play
     status: not_trained
-    dataset_id: D4RL/antmaze/large-play-v1
+    dataset_id: habi-zoo/antmaze/large-play-v0
     teacher: dql-antmaze-large-play
-    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
   hi-antmaze-large-diverse:
     algo: hi
     task: antmaze-large-diverse
     status: not_trained
-    dataset_id: D4RL/antmaze/large-diverse-v1
+    dataset_id: habi-zoo/antmaze/large-diverse-v0
     teacher: dql-antmaze-large-diverse
-    reason: D4RL antmaze data need Farama's goal-reaching ant policy, which cannot be obtained offline
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"

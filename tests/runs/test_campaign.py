@@ -618,3 +618,12 @@ def test_the_rules_of_one_curve_point_are_evaluated_apart(tmp_path: Path) -> Non
     points = read_curve(curve_path(campaign, run))
     assert [(p["step"], p["rule"]) for p in points] == [(BUNDLED_STEPS, "argmax"), (BUNDLED_STEPS, "softmax")]
     assert len(list((campaign.log_folder / "evals").iterdir())) == 2
+
+
+@pytest.mark.parametrize(
+    "spec", sorted((Path(__file__).parents[2] / "campaigns").glob("*.yml")), ids=lambda path: path.name
+)
+def test_every_campaign_of_the_repository_is_a_valid_spec(spec: Path, tmp_path: Path) -> None:
+    campaign = load_campaign(spec, log_folder=tmp_path)
+    assert campaign.name == spec.stem and campaign.runs
+    assert all(run.target is not None for run in campaign.runs)

@@ -622,28 +622,28 @@ checkpoints:
     status: not_trained
     dataset_id: habi-zoo/antmaze/medium-play-v0
     reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
   dql-antmaze-medium-diverse:
     algo: dql
     task: antmaze-medium-diverse
     status: not_trained
     dataset_id: habi-zoo/antmaze/medium-diverse-v0
     reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
   dql-antmaze-large-play:
     algo: dql
     task: antmaze-large-play
     status: not_trained
     dataset_id: habi-zoo/antmaze/large-play-v0
     reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
   dql-antmaze-large-diverse:
     algo: dql
     task: antmaze-large-diverse
     status: not_trained
     dataset_id: habi-zoo/antmaze/large-diverse-v0
     reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
   dv-maze2d-umaze:
     algo: dv
     task: maze2d-umaze
@@ -956,28 +956,28 @@ checkpoints:
     status: not_trained
     dataset_id: habi-zoo/antmaze/medium-play-v0
     reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
   dv-antmaze-medium-diverse:
     algo: dv
     task: antmaze-medium-diverse
     status: not_trained
     dataset_id: habi-zoo/antmaze/medium-diverse-v0
     reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
   dv-antmaze-large-play:
     algo: dv
     task: antmaze-large-play
     status: not_trained
     dataset_id: habi-zoo/antmaze/large-play-v0
     reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
   dv-antmaze-large-diverse:
     algo: dv
     task: antmaze-large-diverse
     status: not_trained
     dataset_id: habi-zoo/antmaze/large-diverse-v0
     reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
   hi-maze2d-umaze:
     algo: hi
     task: maze2d-umaze
@@ -1930,7 +1930,7 @@ checkpoints:
     dataset_id: habi-zoo/antmaze/medium-play-v0
     teacher: dql-antmaze-medium-play
     reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
   hi-antmaze-medium-diverse:
     algo: hi
     task: antmaze-medium-diverse
@@ -1938,7 +1938,7 @@ checkpoints:
     dataset_id: habi-zoo/antmaze/medium-diverse-v0
     teacher: dql-antmaze-medium-diverse
     reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
   hi-antmaze-large-play:
     algo: hi
     task: antmaze-large-play
@@ -1946,7 +1946,7 @@ checkpoints:
     dataset_id: habi-zoo/antmaze/large-play-v0
     teacher: dql-antmaze-large-play
     reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
   hi-antmaze-large-diverse:
     algo: hi
     task: antmaze-large-diverse
@@ -1954,4 +1954,4 @@ checkpoints:
     dataset_id: habi-zoo/antmaze/large-diverse-v0
     teacher: dql-antmaze-large-diverse
     reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) wait for that ant (docs/datasets.md)"
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"

@@ -9,7 +9,7 @@ log_folder: logs/campaigns/antmaze
 defaults:
   algo: dql
   step_cap: 200000
-  eval_every: 25000
+  eval_every: 10000
   save_every: 5000
   eval_episodes: 20
   final_episodes: 100

@@ -92,7 +92,11 @@ walker2d-medium: *dql_taught_locomotion
 walker2d-medium-replay: *dql_taught_locomotion
 walker2d-medium-expert: *dql_taught_locomotion
 
-antmaze-medium-play: &antmaze {label_stored: 1}
+# AntMaze CPU profile: the locomotion one's 100,000 labeled states (all 1M would cost the 3x256
+# teacher 50M candidates) with the paper's one stored candidate, labels by the teacher's rule.
+antmaze-medium-play: &antmaze
+  label_stored: 1
+  cpu: {n_timesteps: 20000, beta_learning_rate: 0.02, max_states: 100000, label_target: rule}
 antmaze-medium-diverse: *antmaze
 antmaze-large-play: *antmaze
 antmaze-large-diverse: *antmaze

@@ -72,12 +72,15 @@ kitchen-complete-scripted: {n_timesteps: 250000, eta: 0.005, grad_norm: 9.0, cpu
 kitchen-partial-scripted: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0, cpu: *kitchen_cpu}
 kitchen-mixed-scripted: {n_timesteps: 1000000, eta: 0.005, grad_norm: 10.0, cpu: *kitchen_cpu}
 
-# AntMaze: CQL's reward shaping (r - 0.5) * 4 and the max-Q backup over 10 next actions.
+# AntMaze: CQL's reward shaping (r - 0.5) * 4 and the max-Q backup over 10 next actions, on D4RL's
+# terminals: a rewarded (goal) step ends the backup. Minari's recipe never terminates, and on
+# habi-zoo's medium-diverse data without them the mean Q climbed past its ceiling of 200
+# (2 / (1 - gamma)) within 8,000 steps (docs/results.md).
 antmaze-medium-play:
-  {n_timesteps: 1000000, learning_rate: 1.0e-3, eta: 2.0, max_q_backup: true, grad_norm: 2.0, reward_mode: cql_antmaze}
+  {n_timesteps: 1000000, learning_rate: 1.0e-3, eta: 2.0, max_q_backup: true, reward_terminals: true, grad_norm: 2.0, reward_mode: cql_antmaze}
 antmaze-medium-diverse:
-  {n_timesteps: 1000000, eta: 3.0, max_q_backup: true, grad_norm: 1.0, reward_mode: cql_antmaze}
+  {n_timesteps: 1000000, eta: 3.0, max_q_backup: true, reward_terminals: true, grad_norm: 1.0, reward_mode: cql_antmaze}
 antmaze-large-play:
-  {n_timesteps: 1000000, eta: 4.5, max_q_backup: true, grad_norm: 10.0, reward_mode: cql_antmaze}
+  {n_timesteps: 1000000, eta: 4.5, max_q_backup: true, reward_terminals: true, grad_norm: 10.0, reward_mode: cql_antmaze}
 antmaze-large-diverse:
-  {n_timesteps: 1000000, eta: 3.5, max_q_backup: true, grad_norm: 7.0, reward_mode: cql_antmaze}
+  {n_timesteps: 1000000, eta: 3.5, max_q_backup: true, reward_terminals: true, grad_norm: 7.0, reward_mode: cql_antmaze}

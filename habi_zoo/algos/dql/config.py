@@ -48,6 +48,11 @@ class DQLConfig(AlgoConfig):
     ema_every: int = 5
     reward_mode: str = "none"
     """none | cql_antmaze ((r - 0.5) * 4) | minus_one (r - 1) | standardize ((r - mean) / std)."""
+    reward_terminals: bool = False
+    """Transitions with a positive reward do not bootstrap, as if terminal: D4RL's antmaze data mark
+    every step at the goal terminal, on which the paper's max-Q backup was tuned; Minari's antmaze
+    recipe continues there (its terminations are all False), which leaves the Q ceiling at
+    r_max / (1 - gamma) for the backup's overestimate to climb to."""
     normalize_obs: bool = True
     """Gaussian observation normalization (CleanDiffuser's choice; the original DQL uses raw states)."""
     n_candidates: int = 50

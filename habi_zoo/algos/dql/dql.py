@@ -74,7 +74,7 @@ class DQL(OfflineAlgorithm):
                 "actions": tensor(self.scale_action(batch.actions)),
                 "rewards": tensor(rewards),
                 "next_obs": tensor(self.obs_normalizer.normalize(batch.next_observations)),
-                "not_done": tensor(1.0 - batch.terminals.astype(np.float32)),  # timeouts bootstrap
+                "not_done": tensor(1.0 - _ends(batch.terminals, batch.rewards, self.config.reward_terminals)),
             }
         return self._train_tensors
 
@@ -229,6 +229,12 @@ class DQL(OfflineAlgorithm):
             scaled = torch.from_numpy(self.scale_action(acts.reshape(batch * n, -1))).to(obs)
             values = self.policy.critic_target.q_min(obs, scaled)
         return values.reshape(batch, n).cpu().numpy()
+
+
+def _ends(terminals: np.ndarray, rewards: np.ndarray, reward_terminals: bool) -> np.ndarray:
+    """(N,) float32: 1 where a transition does not bootstrap. Timeouts bootstrap."""
+    ends = terminals | (rewards > 0) if reward_terminals else terminals
+    return ends.astype(np.float32)
 
 
 def _shape_rewards(rewards: np.ndarray, mode: str) -> np.ndarray:

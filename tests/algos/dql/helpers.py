@@ -29,6 +29,22 @@ def bandit_dataset(n: int = 4000, seed: int = 0) -> OfflineDataset:
     )
 
 
+def at_goal_dataset(n_episodes: int = 20, length: int = 10, seed: int = 0) -> OfflineDataset:
+    """Minari-antmaze-like episodes spent at the goal: reward 1 at every step, never terminal."""
+    rng = np.random.default_rng(seed)
+    return OfflineDataset.from_episode_arrays(
+        [rng.normal(size=(length + 1, 1)).astype(np.float32) for _ in range(n_episodes)],
+        [rng.uniform(-1, 1, size=(length, 1)).astype(np.float32) for _ in range(n_episodes)],
+        [np.ones(length, np.float32)] * n_episodes,
+        [np.zeros(length, bool)] * n_episodes,
+        [np.r_[np.zeros(length - 1), 1].astype(bool)] * n_episodes,
+        observation_space=spaces.Box(-np.inf, np.inf, (1,)),
+        action_space=spaces.Box(-1, 1, (1,)),
+        obs_keys=None,
+        dataset_id="test/at-goal-v0",
+    )
+
+
 def dict_dataset(n_episodes: int = 20, length: int = 10, seed: int = 0) -> OfflineDataset:
     """Random episodes with Dict observations {observation (3), desired_goal (2)} and 2-d actions in [-2, 2]."""
     rng = np.random.default_rng(seed)

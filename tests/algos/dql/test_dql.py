@@ -16,7 +16,7 @@ from habi_zoo.diffusion.sampler import ddpm_sample
 from habi_zoo.envs import make_env
 from habi_zoo.registry import RegistryError
 from habi_zoo.runs.folders import load_resumable, save_resumable
-from tests.algos.dql.helpers import PEAK, TINY, bandit_dataset, dict_dataset
+from tests.algos.dql.helpers import PEAK, TINY, at_goal_dataset, bandit_dataset, dict_dataset
 
 ARTIFACTS = Path(__file__).parents[2] / "artifacts"
 
@@ -224,6 +224,18 @@ def test_action_values_score_given_actions_as_propose_scores_its_own() -> None:
         model.action_values(obs, actions[..., :1])
 
 
+@pytest.mark.parametrize(("reward_terminals", "fixed_point"), [(True, 2.0), (False, 2.0 / (1 - 0.5))])
+def test_reward_terminals_stop_the_backup_at_rewarded_steps(reward_terminals: bool, fixed_point: float) -> None:
+    """Shaped reward +2 at every step: Q is 2 when those steps end, 2 / (1 - gamma) when they bootstrap."""
+    data = at_goal_dataset()
+    shaping = {"reward_mode": "cql_antmaze", "reward_terminals": reward_terminals}
+    model = DQL("MlpPolicy", data, seed=0, gamma=0.5, tau=0.2, **shaping, **TINY)
+    model.learn(1200, log_interval=0)
+    batch = data.transitions()
+    values = model.action_values(batch.observations, batch.actions[:, None, :])
+    assert abs(float(values.mean()) - fixed_point) < 0.3
+
+
 def test_construction_errors(tmp_path: Path) -> None:
     with pytest.raises(ValueError, match=r"unknown DQL hyperparameter 'etta'. Did you mean: eta"):
         DQL("MlpPolicy", dict_dataset(), etta=1.0)
@@ -260,7 +272,7 @@ def test_the_antmaze_recipe_trains_on_an_antmaze_dataset_and_decides_on_antmaze_
     antmaze_small: str, tmp_path: Path
 ) -> None:
     kwargs, _ = DQL.zoo_hyperparams("antmaze-medium-diverse", profile="paper")
-    assert kwargs["max_q_backup"] and kwargs["reward_mode"] == "cql_antmaze"
+    assert kwargs["max_q_backup"] and kwargs["reward_terminals"] and kwargs["reward_mode"] == "cql_antmaze"
     model = DQL("MlpPolicy", antmaze_small, seed=0, **{**kwargs, **TINY}).learn(20, log_interval=0)
     assert all(torch.isfinite(p).all() for p in model.policy.parameters())
     model.save(tmp_path / "dql-antmaze", inference_only=True)

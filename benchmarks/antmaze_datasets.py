@@ -2,8 +2,8 @@
 
 Reads every ``habi-zoo/antmaze/<level>-v0`` on disk (``habi-zoo datasets generate antmaze-<level>``
 writes them) and prints a markdown table for docs/datasets.md. From each episode's infos:
-``success`` (within 0.45 m of the goal) and ``qpos`` (a flip is a step whose torso's z axis points
-below the horizon: a flipped ant stays on its back, AntMaze has no healthy-z termination).
+``success`` (within 0.45 m of the goal); from its observations, flips (a step whose torso's z axis
+points below the horizon: a flipped ant stays on its back, AntMaze has no healthy-z termination).
 With ``--follower-episodes N``, also how the noiseless follower of the bundled goal ant (what
 Minari's ref_max averages) does from each maze's eval start to its eval goal, reset seeds 1000...
 
@@ -19,6 +19,7 @@ import numpy as np
 
 from habi_zoo.data.minari_io import is_local
 from habi_zoo.data.tasks import TASKS
+from habi_zoo.datagen.ant_state import UPRIGHT_MIN, upright
 from habi_zoo.datagen.antmaze import AntMazeRecipe
 from habi_zoo.datagen.goal_ant import GoalAntFollower, load_goal_policy
 from habi_zoo.datagen.goal_ant_file import bundled_goal_ant_path
@@ -26,15 +27,6 @@ from habi_zoo.datagen.pointmaze import maze_of
 from habi_zoo.envs.make_env import make_env
 
 FOLLOWER_SEED = 1000
-
-QUATERNION = slice(3, 7)
-"""The torso's orientation (w, x, y, z) in the free joint's ``qpos``."""
-
-
-def torso_up(qpos: np.ndarray) -> np.ndarray:
-    """(T,) the z component of the torso's z axis, from ``qpos`` (T, 15); below 0 the ant is on its back."""
-    _, x, y, _ = qpos[:, QUATERNION].T
-    return 1.0 - 2.0 * (x * x + y * y)
 
 
 def follower_on_eval(task_name: str, episodes: int) -> tuple[int, float | None, float]:
@@ -79,7 +71,8 @@ def main() -> None:
         for episode in dataset.iterate_episodes():
             success = np.asarray(episode.infos["success"], dtype=bool)
             reached.append(bool(success.any()))
-            flipped.append(bool((torso_up(np.asarray(episode.infos["qpos"])) < 0).any()))
+            states = np.asarray(episode.observations["observation"])
+            flipped.append(any(upright(state) < UPRIGHT_MIN for state in states))
             if success.any():
                 first.append(int(np.argmax(success)))
             returns.append(float(np.sum(episode.rewards)))

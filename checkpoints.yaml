@@ -621,29 +621,33 @@ checkpoints:
     task: antmaze-medium-play
     status: not_trained
     dataset_id: habi-zoo/antmaze/medium-play-v0
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
+      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
   dql-antmaze-medium-diverse:
     algo: dql
     task: antmaze-medium-diverse
     status: not_trained
     dataset_id: habi-zoo/antmaze/medium-diverse-v0
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
+      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
   dql-antmaze-large-play:
     algo: dql
     task: antmaze-large-play
     status: not_trained
     dataset_id: habi-zoo/antmaze/large-play-v0
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
+      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
   dql-antmaze-large-diverse:
     algo: dql
     task: antmaze-large-diverse
     status: not_trained
     dataset_id: habi-zoo/antmaze/large-diverse-v0
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
+      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
   dv-maze2d-umaze:
     algo: dv
     task: maze2d-umaze
@@ -955,29 +959,33 @@ checkpoints:
     task: antmaze-medium-play
     status: not_trained
     dataset_id: habi-zoo/antmaze/medium-play-v0
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
+      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
   dv-antmaze-medium-diverse:
     algo: dv
     task: antmaze-medium-diverse
     status: not_trained
     dataset_id: habi-zoo/antmaze/medium-diverse-v0
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
+      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
   dv-antmaze-large-play:
     algo: dv
     task: antmaze-large-play
     status: not_trained
     dataset_id: habi-zoo/antmaze/large-play-v0
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
+      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
   dv-antmaze-large-diverse:
     algo: dv
     task: antmaze-large-diverse
     status: not_trained
     dataset_id: habi-zoo/antmaze/large-diverse-v0
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
+      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
   hi-maze2d-umaze:
     algo: hi
     task: maze2d-umaze
@@ -1929,29 +1937,33 @@ checkpoints:
     status: not_trained
     dataset_id: habi-zoo/antmaze/medium-play-v0
     teacher: dql-antmaze-medium-play
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
+      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
   hi-antmaze-medium-diverse:
     algo: hi
     task: antmaze-medium-diverse
     status: not_trained
     dataset_id: habi-zoo/antmaze/medium-diverse-v0
     teacher: dql-antmaze-medium-diverse
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
+      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
   hi-antmaze-large-play:
     algo: hi
     task: antmaze-large-play
     status: not_trained
     dataset_id: habi-zoo/antmaze/large-play-v0
     teacher: dql-antmaze-large-play
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
+      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
   hi-antmaze-large-diverse:
     algo: hi
     task: antmaze-large-diverse
     status: not_trained
     dataset_id: habi-zoo/antmaze/large-diverse-v0
     teacher: dql-antmaze-large-diverse
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's) are not generated yet (docs/datasets.md)"
+    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
+      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
+      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"

@@ -621,33 +621,67 @@ checkpoints:
     task: antmaze-medium-play
     status: not_trained
     dataset_id: habi-zoo/antmaze/medium-play-v0
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
-      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
+    reason: 'not trained yet: D4RL''s antmaze data need Farama''s unpublished goal-reaching ant; on habi-zoo''s own data (Minari''s
+      recipe driven by habi-zoo''s ant, not D4RL''s; `habi-zoo datasets generate`, docs/datasets.md) the first teacher trains
+      in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)'
   dql-antmaze-medium-diverse:
     algo: dql
     task: antmaze-medium-diverse
-    status: not_trained
+    status: bundled
     dataset_id: habi-zoo/antmaze/medium-diverse-v0
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
-      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
+    file: dql-antmaze-medium-diverse.zip
+    sha256: ccd277e69cc32871f6ccf1b27155edad303cb626029dfcad1d1404120c8eed7a
+    bundled_path: zoo/dql-antmaze-medium-diverse.zip
+    budget:
+      gradient_steps: 20000
+      paper_gradient_steps: 1000000
+      profile: cpu
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      rule: ema-argmax
+      hyperparameters:
+        eta: 3.0
+        grad_norm: 1.0
+        max_q_backup: true
+        reward_mode: cql_antmaze
+        reward_terminals: true
+      campaign_train_seconds: 3572.0
+    results:
+      normalized_score: 0.0
+      normalized_score_se: 0.0
+      paper_score: 0.0
+      paper_score_se: 0.0
+      paper_metric: success x 100
+      mean_return: 0.0
+      return_se: 0.0
+      success_rate: 0.0
+      episodes: 100
+      decisions_per_second: 418.6
+      seed: 0
+      n_envs: 10
+      deterministic: true
+      noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
+      sampler:
+        n_candidates: 50
+        selection: argmax
+        temperature: 1.0
+        inference_actor: ema
+      dataset_id: habi-zoo/antmaze/medium-diverse-v0
   dql-antmaze-large-play:
     algo: dql
     task: antmaze-large-play
     status: not_trained
     dataset_id: habi-zoo/antmaze/large-play-v0
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
-      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
+    reason: 'not trained yet: D4RL''s antmaze data need Farama''s unpublished goal-reaching ant; on habi-zoo''s own data (Minari''s
+      recipe driven by habi-zoo''s ant, not D4RL''s; `habi-zoo datasets generate`, docs/datasets.md) the first teacher trains
+      in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)'
   dql-antmaze-large-diverse:
     algo: dql
     task: antmaze-large-diverse
     status: not_trained
     dataset_id: habi-zoo/antmaze/large-diverse-v0
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
-      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
+    reason: 'not trained yet: D4RL''s antmaze data need Farama''s unpublished goal-reaching ant; on habi-zoo''s own data (Minari''s
+      recipe driven by habi-zoo''s ant, not D4RL''s; `habi-zoo datasets generate`, docs/datasets.md) the first teacher trains
+      in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)'
   dv-maze2d-umaze:
     algo: dv
     task: maze2d-umaze
@@ -959,33 +993,33 @@ checkpoints:
     task: antmaze-medium-play
     status: not_trained
     dataset_id: habi-zoo/antmaze/medium-play-v0
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
-      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
+    reason: 'not trained yet: D4RL''s antmaze data need Farama''s unpublished goal-reaching ant; on habi-zoo''s own data (Minari''s
+      recipe driven by habi-zoo''s ant, not D4RL''s; `habi-zoo datasets generate`, docs/datasets.md) the first teacher trains
+      in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)'
   dv-antmaze-medium-diverse:
     algo: dv
     task: antmaze-medium-diverse
     status: not_trained
     dataset_id: habi-zoo/antmaze/medium-diverse-v0
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
-      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
+    reason: 'not trained yet: D4RL''s antmaze data need Farama''s unpublished goal-reaching ant; on habi-zoo''s own data (Minari''s
+      recipe driven by habi-zoo''s ant, not D4RL''s; `habi-zoo datasets generate`, docs/datasets.md) the first teacher trains
+      in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)'
   dv-antmaze-large-play:
     algo: dv
     task: antmaze-large-play
     status: not_trained
     dataset_id: habi-zoo/antmaze/large-play-v0
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
-      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
+    reason: 'not trained yet: D4RL''s antmaze data need Farama''s unpublished goal-reaching ant; on habi-zoo''s own data (Minari''s
+      recipe driven by habi-zoo''s ant, not D4RL''s; `habi-zoo datasets generate`, docs/datasets.md) the first teacher trains
+      in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)'
   dv-antmaze-large-diverse:
     algo: dv
     task: antmaze-large-diverse
     status: not_trained
     dataset_id: habi-zoo/antmaze/large-diverse-v0
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
-      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
+    reason: 'not trained yet: D4RL''s antmaze data need Farama''s unpublished goal-reaching ant; on habi-zoo''s own data (Minari''s
+      recipe driven by habi-zoo''s ant, not D4RL''s; `habi-zoo datasets generate`, docs/datasets.md) the first teacher trains
+      in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)'
   hi-maze2d-umaze:
     algo: hi
     task: maze2d-umaze
@@ -1937,33 +1971,33 @@ checkpoints:
     status: not_trained
     dataset_id: habi-zoo/antmaze/medium-play-v0
     teacher: dql-antmaze-medium-play
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
-      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
+    reason: 'not trained yet: D4RL''s antmaze data need Farama''s unpublished goal-reaching ant; on habi-zoo''s own data (Minari''s
+      recipe driven by habi-zoo''s ant, not D4RL''s; `habi-zoo datasets generate`, docs/datasets.md) the first teacher trains
+      in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)'
   hi-antmaze-medium-diverse:
     algo: hi
     task: antmaze-medium-diverse
     status: not_trained
     dataset_id: habi-zoo/antmaze/medium-diverse-v0
     teacher: dql-antmaze-medium-diverse
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
-      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
+    reason: 'not trained yet: D4RL''s antmaze data need Farama''s unpublished goal-reaching ant; on habi-zoo''s own data (Minari''s
+      recipe driven by habi-zoo''s ant, not D4RL''s; `habi-zoo datasets generate`, docs/datasets.md) the first teacher trains
+      in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)'
   hi-antmaze-large-play:
     algo: hi
     task: antmaze-large-play
     status: not_trained
     dataset_id: habi-zoo/antmaze/large-play-v0
     teacher: dql-antmaze-large-play
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
-      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
+    reason: 'not trained yet: D4RL''s antmaze data need Farama''s unpublished goal-reaching ant; on habi-zoo''s own data (Minari''s
+      recipe driven by habi-zoo''s ant, not D4RL''s; `habi-zoo datasets generate`, docs/datasets.md) the first teacher trains
+      in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)'
   hi-antmaze-large-diverse:
     algo: hi
     task: antmaze-large-diverse
     status: not_trained
     dataset_id: habi-zoo/antmaze/large-diverse-v0
     teacher: dql-antmaze-large-diverse
-    reason: "not trained yet: D4RL's antmaze data need Farama's unpublished goal-reaching ant; on habi-zoo's own
-      data (Minari's recipe driven by habi-zoo's ant, not D4RL's; `habi-zoo datasets generate`, docs/datasets.md)
-      the first teacher trains in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)"
+    reason: 'not trained yet: D4RL''s antmaze data need Farama''s unpublished goal-reaching ant; on habi-zoo''s own data (Minari''s
+      recipe driven by habi-zoo''s ant, not D4RL''s; `habi-zoo datasets generate`, docs/datasets.md) the first teacher trains
+      in campaigns/antmaze.yml (antmaze-medium-diverse; docs/results.md)'

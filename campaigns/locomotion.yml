@@ -27,8 +27,17 @@ runs:
   - {task: walker2d-medium, target: 72, paper: 90.0}
   - {task: halfcheetah-medium, target: 42, paper: 52.3}
   - {task: halfcheetah-medium-replay, target: 38, paper: 47.8}
-  - {task: halfcheetah-medium-expert, target: 77, paper: 96.0}
+  # On the medium-expert mixtures the short-budget critic picks its mistakes: the bundled 15,000-step
+  # halfcheetah file scored 3.1 by ema-argmax (100 episodes) and 32.7 by one EMA sample (10), so
+  # their curves also record that rule.
+  - task: halfcheetah-medium-expert
+    target: 77
+    paper: 96.0
+    rules: &medium_expert_rules
+      ema-argmax: {inference_actor: ema, selection: argmax}
+      online-softmax: {inference_actor: online, selection: softmax}
+      ema-single: {inference_actor: ema, n_candidates: 1}
   - {task: hopper-medium-replay, target: 82, paper: 102.2}
   - {task: hopper-medium-expert, target: 89, paper: 111.4}
   - {task: walker2d-medium-replay, target: 81, paper: 101.2}
-  - {task: walker2d-medium-expert, target: 89, paper: 111.7}
+  - {task: walker2d-medium-expert, target: 89, paper: 111.7, rules: *medium_expert_rules}

@@ -5,7 +5,8 @@ many habit prior samples, their energy distance, and a baseline of the dataset's
 in the nearest dataset states. Also what makes a teacher's labels hard to habitize: how often its
 chosen plans reach the goal, how much the labels of neighbouring states disagree, how far a
 habit's decisions lie from its teacher's on the states each of them visits, and whether the teacher
-can finish from where the habit has brought an episode (a handoff).
+can finish from where the habit has brought an episode (a handoff). And, on goal-reaching tasks
+where a teacher scores nothing yet, how near its episodes get to the goal and whether the ant falls.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import numpy as np
 
 from habi_zoo.common.noise import NoiseStreams
 from habi_zoo.data.dataset import OfflineDataset
+from habi_zoo.datagen.ant_state import UPRIGHT_MIN, upright
 from habi_zoo.envs.make_env import make_env
 
 SwitchRule = Callable[[int, dict[str, Any]], bool]
@@ -196,3 +198,56 @@ def handoff_episodes(
         handoffs.append(Handoff(total, switched_at, total if switched_at is None else before))
     env.close()
     return handoffs
+
+
+@dataclass
+class GoalApproach:
+    """One episode of a goal-reaching task (a dict observation with ``achieved_goal`` and
+    ``desired_goal``): where it started and ended, and how near it came to its goal."""
+
+    start: np.ndarray
+    """(2,) the achieved goal (x, y) after reset."""
+    goal: np.ndarray
+    """(2,) the desired goal after reset."""
+    end: np.ndarray
+    """(2,) the achieved goal at the last step."""
+    min_distance: float
+    """The least distance to the goal over the episode's steps (metres)."""
+    path_length: float
+    """The summed distance moved between steps (metres)."""
+    fell_at: int | None
+    """Antmaze: the first step after which the torso pointed below the horizon; None if never,
+    and always None on tasks whose observation is not the ant's."""
+    episode_return: float
+
+
+def goal_approach_episodes(
+    model: Any, task: str, episodes: int, seed: int = 0, deterministic: bool = True, max_steps: int | None = None
+) -> list[GoalApproach]:
+    """Play ``episodes`` episodes of ``model.predict`` (episode i reset with ``seed + i`` and given
+    its own noise stream, as ``habi-zoo eval`` does; at most ``max_steps`` steps each, else the
+    task's own limit) and record how each approached its goal."""
+    env = make_env(task)
+    out = []
+    for episode in range(episodes):
+        obs, _ = env.reset(seed=seed + episode)
+        noise = NoiseStreams.for_episodes([seed + episode])
+        start, goal = np.array(obs["achieved_goal"], dtype=float), np.array(obs["desired_goal"], dtype=float)
+        position, path, nearest, total = start, 0.0, float(np.linalg.norm(start - goal)), 0.0
+        fell_at, taken, done = None, 0, False
+        while not done:
+            action = model.predict(obs, deterministic=deterministic, noise=noise)[0]
+            obs, reward, terminated, truncated, _ = env.step(action)
+            taken += 1
+            total += float(reward)
+            moved_to = np.array(obs["achieved_goal"], dtype=float)
+            path += float(np.linalg.norm(moved_to - position))
+            position = moved_to
+            nearest = min(nearest, float(np.linalg.norm(position - goal)))
+            state = np.asarray(obs["observation"])
+            if fell_at is None and state.shape == (27,) and upright(state) < UPRIGHT_MIN:
+                fell_at = taken
+            done = terminated or truncated or taken == max_steps
+        out.append(GoalApproach(start, goal, position, nearest, path, fell_at, total))
+    env.close()
+    return out

@@ -9,6 +9,7 @@ from habi_zoo.analysis import (
     after_subtasks,
     best_candidates,
     energy_distance,
+    goal_approach_episodes,
     goal_reach_rate,
     handoff_episodes,
     label_disagreement,
@@ -144,3 +145,29 @@ def test_after_subtasks_reads_the_kitchen_completions() -> None:
     assert not rule(0, {})
     assert not rule(5, {"episode_task_completions": ["microwave"]})
     assert rule(5, {"episode_task_completions": ["microwave", "kettle"]})
+
+
+class ConstantPolicy:
+    def __init__(self, action: np.ndarray) -> None:
+        self.action = action
+
+    def predict(self, obs: Any, deterministic: bool, noise: NoiseStreams) -> tuple[np.ndarray, None]:
+        return self.action, None
+
+
+def test_goal_approach_follows_the_point_and_measures_its_path() -> None:
+    approach = goal_approach_episodes(ConstantPolicy(np.array([1.0, 0.0])), "maze2d-umaze", episodes=2, max_steps=60)
+    for episode in approach:
+        moved = np.linalg.norm(episode.end - episode.start)
+        assert 0.1 < moved <= episode.path_length + 1e-9
+        assert episode.min_distance <= np.linalg.norm(episode.start - episode.goal)
+        assert episode.min_distance <= np.linalg.norm(episode.end - episode.goal) + 1e-9
+        assert episode.fell_at is None  # the point mass has no torso
+    assert not np.allclose(approach[0].start, approach[1].start)  # each episode its own reset seed
+
+
+def test_a_resting_ant_stays_upright_where_it_started() -> None:
+    (episode,) = goal_approach_episodes(ConstantPolicy(np.zeros(8)), "antmaze-medium-diverse", episodes=1, max_steps=30)
+    assert episode.fell_at is None
+    assert episode.path_length < 0.5 and np.linalg.norm(episode.end - episode.start) < 0.5
+    assert episode.episode_return == 0.0

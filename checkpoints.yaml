@@ -330,44 +330,38 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/halfcheetah/medium-expert-v0
     file: dql-halfcheetah-medium-expert.zip
-    sha256: 55cef2bfdf59e15bbc2fdb0723e5515cb6a32cc5ba406a3865f41720c8d5e881
+    sha256: 4479cca9bca0f400a95f3089130aaaf7544453760f9615c6b56b28b2ead86994
     bundled_path: zoo/dql-halfcheetah-medium-expert.zip
     budget:
-      gradient_steps: 15000
+      gradient_steps: 50000
       paper_gradient_steps: 2000000
       profile: cpu
-      hidden_sizes:
-      - 256
-      - 256
-      - 256
-      batch_size: 256
-      eta: 1.0
-      seed: 0
-      train_wall_time_s: 1480
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      rule: ema-single
+      hyperparameters:
+        grad_norm: 7.0
+      campaign_train_seconds: 2271.5
     results:
-      normalized_score: 3.148
-      normalized_score_se: 0.207
-      paper_score: 3.148
-      paper_score_se: 0.207
+      normalized_score: 66.787
+      normalized_score_se: 3.222
+      paper_score: 66.787
+      paper_score_se: 3.222
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 110.673
-      return_se: 25.693
+      mean_return: 8011.505
+      return_se: 400.076
       success_rate: null
       episodes: 100
-      decisions_per_second: 372.2
+      decisions_per_second: 3350.0
       seed: 0
       n_envs: 10
       deterministic: true
       noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
-        n_candidates: 50
+        n_candidates: 1
         selection: softmax
         temperature: 1.0
-        inference_actor: online
+        inference_actor: ema
       dataset_id: habi-zoo/halfcheetah/medium-expert-v0
-      note: CPU budget (0.75% of the paper's steps), under-trained; evaluated with habi-zoo eval --episodes 100 --n-envs 10
-        on habi-zoo's regenerated halfcheetah-medium-expert data (D4RL's procedure, not D4RL's files)
   dql-walker2d-medium:
     algo: dql
     task: walker2d-medium

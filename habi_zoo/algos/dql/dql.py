@@ -203,7 +203,9 @@ class DQL(OfflineAlgorithm):
     def choose(self, values: np.ndarray) -> np.ndarray:
         """The teacher interface's decision rule: the values (B, n) of :meth:`propose`'s candidates
         -> the index (B,) of the one this model's ``selection`` keeps, drawn with its generator.
-        The mean rule keeps none of them (HI's ``label_target: mean`` imitates it)."""
+        The rule chooses among the first ``n_candidates`` of them, as many as a decision samples
+        (the candidates are independent draws): a one-sample model keeps the first, whatever the
+        critic says. The mean rule keeps none of them (HI's ``label_target: mean`` imitates it)."""
         if self.selection == "mean":
             raise ValueError(
                 "this DQL teacher decides by the mean of its candidates (selection: mean), not by one of them: "
@@ -212,6 +214,9 @@ class DQL(OfflineAlgorithm):
         scores = torch.as_tensor(np.asarray(values, dtype=np.float32), device=self._generator.device)
         if scores.ndim != 2:
             raise ValueError(f"choose() expects values of shape (B, n), got {tuple(scores.shape)}")
+        scores = scores[:, : self.n_candidates]
+        if scores.shape[1] == 1:
+            return np.zeros(scores.shape[0], dtype=np.int64)
         return self._choice(scores, SharedStream(self._generator, scores.shape[0])).cpu().numpy()
 
     def action_values(self, obs_batch: np.ndarray, actions: np.ndarray) -> np.ndarray:

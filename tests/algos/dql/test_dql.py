@@ -165,6 +165,19 @@ def test_choose_applies_the_models_own_selection_to_given_values() -> None:
         model.choose(values)
 
 
+def test_choose_keeps_to_as_many_candidates_as_a_decision_samples() -> None:
+    model = DQL("MlpPolicy", dict_dataset(), seed=0, n_candidates=2, selection="argmax", **TINY)
+    values = np.tile(np.array([[1.0, 0.0, 5.0, 9.0]], np.float32), (50, 1))
+    assert np.all(model.choose(values) == 0)  # the best of the first two, not of all four
+    model.selection = "softmax"
+    assert set(model.choose(values)) <= {0, 1}
+    model.n_candidates = 1  # one sample: no choice for the critic to make
+    assert np.all(model.choose(values) == 0)
+    model.n_candidates = 8  # more than proposed: all of them
+    model.selection = "argmax"
+    assert np.all(model.choose(values) == 3)
+
+
 def test_the_critic_runs_only_where_it_chooses(monkeypatch: pytest.MonkeyPatch) -> None:
     model = DQL("MlpPolicy", dict_dataset(), seed=0, n_candidates=6, **TINY)
     obs = {"observation": np.zeros((2, 3)), "desired_goal": np.ones((2, 2))}

@@ -1596,32 +1596,31 @@ checkpoints:
     dataset_id: habi-zoo/halfcheetah/medium-expert-v0
     teacher: dql-halfcheetah-medium-expert
     file: hi-halfcheetah-medium-expert.zip
-    sha256: 873a2b133959dcd799e49709f41ccdfa05688187b2f1f6fe3f16866096b067c6
+    sha256: f7144a4b2716b64c3f1614a319c3fb763a19934370fe1a0172d30ba90d08f2ab
     bundled_path: zoo/hi-halfcheetah-medium-expert.zip
     budget:
       gradient_steps: 20000
       paper_gradient_steps: 1000000
       profile: cpu
-      labeled_states: 100000
-      teacher_candidates: 50
-      stored_candidates: 10
-      latent_dim: 256
-      hidden_size: 256
-      seed: 0
-      train_wall_time_s: 410
-      labeling_wall_time_s: 199
-      machine: 2-core Intel Xeon VM, no GPU, torch 2.13.0+cpu, 1 thread
+      machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
+      teacher: dql-halfcheetah-medium-expert
+      hyperparameters:
+        beta_learning_rate: 0.02
+        label_stored: 10
+        label_target: rule
+        max_states: 100000
+      train_wall_time_s: 1011.8
     results:
-      normalized_score: 2.693
-      normalized_score_se: 0.224
-      paper_score: 2.693
-      paper_score_se: 0.224
+      normalized_score: 10.439
+      normalized_score_se: 1.706
+      paper_score: 10.439
+      paper_score_se: 1.706
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 54.162
-      return_se: 27.857
+      mean_return: 1015.81
+      return_se: 211.819
       success_rate: null
       episodes: 100
-      decisions_per_second: 10982.9
+      decisions_per_second: 8569.3
       seed: 0
       n_envs: 10
       deterministic: true
@@ -1630,8 +1629,6 @@ checkpoints:
         n_candidates: 5
         batch_precision: float32
       dataset_id: habi-zoo/halfcheetah/medium-expert-v0
-      note: habitized from dql-halfcheetah-medium-expert; CPU budget (2% of the paper's steps); evaluated with habi-zoo eval
-        --episodes 100 --n-envs 10 on habi-zoo's regenerated halfcheetah-medium-expert data
   hi-walker2d-medium:
     algo: hi
     task: walker2d-medium

@@ -37,6 +37,9 @@ runs:
       ema-argmax: {inference_actor: ema, selection: argmax}
       online-softmax: {inference_actor: online, selection: softmax}
       ema-single: {inference_actor: ema, n_candidates: 1}
+    # its habit of the 50,000-step teacher: 10.4 / 25.3 (N=5 / N=1, 100 episodes) with the one-layer
+    # decoder, 16.4 / 39.9 (20 episodes) with two (docs/results.md)
+    habit: {hyperparameters: {decoder_layers: 2}}
   - {task: hopper-medium-replay, target: 82, paper: 102.2}
   - {task: hopper-medium-expert, target: 89, paper: 111.4}
   - {task: walker2d-medium-replay, target: 81, paper: 101.2}

@@ -506,18 +506,27 @@ def _short_of_target(
     episodes, before its cap: that evaluation then joins the curve as its point's measure, and the
     run trains on. Once that measure is on the curve, the run is finished instead (the target is
     then not met, and evaluating the same file again would not change it)."""
-    row, step, rule = outcome["final"], outcome["step"], outcome["rule"]
+    row = outcome["final"]
     if not reaches_target(run, points) or outcome["stopped_at"] >= run.step_cap:
         return False
     score, episodes = row.get("normalized_score"), int(row.get("episodes") or run.final_episodes)
     assert run.target is not None and score is not None
+    if float(score) >= run.target or not _record_measure(campaign, run, outcome):
+        return False
+    report(f"{run.name}: {float(score):.1f} over {episodes} episodes misses target {run.target:g}: trains on")
+    return True
+
+
+def _record_measure(campaign: Campaign, run: CampaignRun, outcome: dict[str, Any]) -> bool:
+    """Put a final evaluation (``outcome``'s row, step and rule) on the curve as its point's measure,
+    unless one over as many episodes is there already; whether it was added. The stop rules then
+    judge that point by it."""
+    row, step, rule = outcome["final"], outcome["step"], outcome["rule"]
+    episodes = int(row.get("episodes") or run.final_episodes)
     measures = read_curve(curve_path(campaign, run))
-    if float(score) >= run.target or any(
-        (p["step"], p["rule"]) == (step, rule) and p["episodes"] >= episodes for p in measures
-    ):
+    if any((p["step"], p["rule"]) == (step, rule) and p["episodes"] >= episodes for p in measures):
         return False
     append_point(curve_path(campaign, run), _curve_point(step, rule, row, episodes, 0.0))
-    report(f"{run.name}: {float(score):.1f} over {episodes} episodes misses target {run.target:g}: trains on")
     return True
 
 
@@ -677,8 +686,10 @@ def bundle_latest(
 ) -> dict[str, Any]:
     """Bundle a run that is still training at its latest curve point, when that beats the bundled file.
 
-    The run's folder is untouched, so the campaign goes on from it. The habit is retrained when the
-    run finishes, or now with ``with_habit`` if the teacher was bundled.
+    The run's folder is untouched, so the campaign goes on from it. The final evaluation joins the
+    curve as its point's measure: a point that meets the target over it stops the run when the
+    campaign goes on. The habit is retrained when the run finishes, or now with ``with_habit`` if
+    the teacher was bundled.
     """
     if with_habit and run.habit is None:
         raise ValueError(f"{run.name} has no habit in the campaign file (its 'habit' key is null)")
@@ -687,6 +698,7 @@ def bundle_latest(
     if not any(p["step"] == step for p in points):
         raise ValueError(f"{run.name} has no curve point at its current step {step}: run the campaign first")
     outcome = _bundle_if_better(campaign, run, step, report)
+    _record_measure(campaign, run, outcome)
     if outcome["bundled"] and with_habit:
         outcome["habit"] = habitize(campaign, run, report)
     return outcome

@@ -209,9 +209,15 @@ def test_a_run_still_training_bundles_its_latest_point_and_trains_on(
     assert entry.budget is not None and entry.budget["gradient_steps"] == trained
     assert entry.sha256 == sha256_file(tmp_path / "zoo" / "dql-maze2d-umaze.zip")
     assert not (tmp_path / "logs" / "outcomes").exists()  # the run is not finished
+    campaign = load_campaign(spec, curves_dir=tmp_path / "zoo" / "curves")
+    final_episodes = campaign.runs[0].final_episodes
+    measures = [p for p in read_curve(curves) if p["step"] == trained and p["episodes"] == final_episodes]
+    assert len(measures) == 1  # the final evaluation is its point's measure now
     again = bundle()  # the same file again: recognised, not evaluated again
     assert again.returncode == 0 and "the bundled file is already this checkpoint" in again.stdout
     assert load_registry(registry)["dql-maze2d-umaze"].sha256 == entry.sha256
+    again_measures = [p for p in read_curve(curves) if p["step"] == trained and p["episodes"] == final_episodes]
+    assert again_measures == measures  # not recorded twice
 
 
 def test_a_run_killed_after_bundling_its_teacher_restarts_at_its_habit_without_evaluating_again(

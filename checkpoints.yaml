@@ -330,28 +330,28 @@ checkpoints:
     status: bundled
     dataset_id: habi-zoo/halfcheetah/medium-expert-v0
     file: dql-halfcheetah-medium-expert.zip
-    sha256: 4479cca9bca0f400a95f3089130aaaf7544453760f9615c6b56b28b2ead86994
+    sha256: 04d18f828f0497e19ef4b904213833439d65350e4fd2536be2171570ad7295ba
     bundled_path: zoo/dql-halfcheetah-medium-expert.zip
     budget:
-      gradient_steps: 50000
+      gradient_steps: 75000
       paper_gradient_steps: 2000000
       profile: cpu
       machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
       rule: ema-single
       hyperparameters:
         grad_norm: 7.0
-      campaign_train_seconds: 2271.5
+      campaign_train_seconds: 4128.1
     results:
-      normalized_score: 66.787
-      normalized_score_se: 3.222
-      paper_score: 66.787
-      paper_score_se: 3.222
+      normalized_score: 77.52
+      normalized_score_se: 2.957
+      paper_score: 77.52
+      paper_score_se: 2.957
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 8011.505
-      return_se: 400.076
+      mean_return: 9344.081
+      return_se: 367.163
       success_rate: null
       episodes: 100
-      decisions_per_second: 3350.0
+      decisions_per_second: 5672.3
       seed: 0
       n_envs: 10
       deterministic: true

@@ -1596,7 +1596,7 @@ checkpoints:
     dataset_id: habi-zoo/halfcheetah/medium-expert-v0
     teacher: dql-halfcheetah-medium-expert
     file: hi-halfcheetah-medium-expert.zip
-    sha256: f7144a4b2716b64c3f1614a319c3fb763a19934370fe1a0172d30ba90d08f2ab
+    sha256: 355fa5c72b578dc4d2b8f0c5a1ea4b70bec0292b3ba167e9da260e92c28a8bc9
     bundled_path: zoo/hi-halfcheetah-medium-expert.zip
     budget:
       gradient_steps: 20000
@@ -1606,21 +1606,22 @@ checkpoints:
       teacher: dql-halfcheetah-medium-expert
       hyperparameters:
         beta_learning_rate: 0.02
+        decoder_layers: 2
         label_stored: 10
         label_target: rule
         max_states: 100000
-      train_wall_time_s: 1011.8
+      train_wall_time_s: 934.4
     results:
-      normalized_score: 10.439
-      normalized_score_se: 1.706
-      paper_score: 10.439
-      paper_score_se: 1.706
+      normalized_score: 33.351
+      normalized_score_se: 3.462
+      paper_score: 33.351
+      paper_score_se: 3.462
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 1015.81
-      return_se: 211.819
+      mean_return: 3860.35
+      return_se: 429.766
       success_rate: null
       episodes: 100
-      decisions_per_second: 8569.3
+      decisions_per_second: 9233.2
       seed: 0
       n_envs: 10
       deterministic: true

@@ -19,7 +19,7 @@ import numpy as np
 
 from habi_zoo.common.noise import NoiseStreams
 from habi_zoo.data.dataset import OfflineDataset
-from habi_zoo.datagen.ant_state import UPRIGHT_MIN, upright
+from habi_zoo.datagen.ant_state import ANT_STATE_DIM, UPRIGHT_MIN, upright
 from habi_zoo.envs.make_env import make_env
 
 SwitchRule = Callable[[int, dict[str, Any]], bool]
@@ -245,7 +245,7 @@ def goal_approach_episodes(
             position = moved_to
             nearest = min(nearest, float(np.linalg.norm(position - goal)))
             state = np.asarray(obs["observation"])
-            if fell_at is None and state.shape == (27,) and upright(state) < UPRIGHT_MIN:
+            if fell_at is None and state.shape == (ANT_STATE_DIM,) and upright(state) < UPRIGHT_MIN:
                 fell_at = taken
             done = terminated or truncated or taken == max_steps
         out.append(GoalApproach(start, goal, position, nearest, path, fell_at, total))

@@ -18,11 +18,10 @@ import numpy as np
 import torch
 from sb3_contrib import TRPO
 
+from habi_zoo.datagen.ant_state import ANT_STATE_DIM
 from habi_zoo.datagen.experts import require_experts_dir, zoo_custom_objects
 
 ANT_V3_OBS_DIM = 111
-ANT_STATE_DIM = 27
-"""``qpos[2:]`` (z, quaternion, 8 joints) and ``qvel`` (14): what AntMaze calls ``observation``."""
 
 
 @dataclass(frozen=True)

@@ -7,6 +7,8 @@ import math
 
 import numpy as np
 
+ANT_STATE_DIM = 27
+"""``qpos[2:]`` (z, quaternion, 8 joints) and ``qvel`` (14): what AntMaze calls ``observation``."""
 _QUAT = slice(1, 5)
 """(w, x, y, z) of the torso in the 27-d ant state (``qpos[3:7]``)."""
 LINEAR_VELOCITY_XY = slice(13, 15)

@@ -215,8 +215,6 @@ class DQL(OfflineAlgorithm):
         if scores.ndim != 2:
             raise ValueError(f"choose() expects values of shape (B, n), got {tuple(scores.shape)}")
         scores = scores[:, : self.n_candidates]
-        if scores.shape[1] == 1:
-            return np.zeros(scores.shape[0], dtype=np.int64)
         return self._choice(scores, SharedStream(self._generator, scores.shape[0])).cpu().numpy()
 
     def action_values(self, obs_batch: np.ndarray, actions: np.ndarray) -> np.ndarray:

@@ -18,9 +18,11 @@ def bundle_for_inference(
     results: dict[str, Any] | None = None,
     budget: dict[str, Any] | None = None,
     registry: Path | None = None,
+    settings: dict[str, Any] | None = None,
 ) -> Entry:
-    """Re-save ``source`` inference-only and bundle that copy as the registry entry ``name``."""
+    """Re-save ``source`` inference-only, with the inference ``settings`` as its own (e.g.
+    ``{"n_candidates": 1}``), and bundle that copy as the registry entry ``name``."""
     with tempfile.TemporaryDirectory() as tmp:
         lean = Path(tmp) / f"{name}.zip"
-        load_model(source).save(lean, inference_only=True)
+        load_model(source, **(settings or {})).save(lean, inference_only=True)
         return bundle(name, lean, results, budget, registry)

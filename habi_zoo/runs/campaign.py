@@ -21,7 +21,8 @@ at any time:
   is kept) on ``final_episodes`` episodes with its best rule and bundles it only if it beats the
   bundled checkpoint by :data:`BUNDLE_MARGIN_SE` standard errors;
   a new teacher's habit is trained, evaluated and bundled beside it (with the habit's
-  ``select_every``, its best checkpoint on a curve of its own, ``zoo/curves/<habit>.csv``).
+  ``select_every`` and ``rules``, its best checkpoint and rule on a curve of its own,
+  ``zoo/curves/<habit>.csv``).
 
 A run's outcome is written last, to ``<log folder>/outcomes/<algo>-<task>.json``: a finished run
 is not trained again, nor one whose committed curve shows it ended on another machine.
@@ -114,9 +115,11 @@ class CampaignRun:
     hyperparameters: dict[str, Any] = field(default_factory=dict)
     """Overrides of the CPU profile, for a run started from scratch."""
     habit: dict[str, Any] | None = None
-    """``{"n_timesteps": ..., "hyperparameters": {...}, "select_every": K}``: train HI from a newly
-    bundled teacher; with ``select_every``, the best of its checkpoints every K steps (on
-    ``eval_episodes``) gets the final evaluation, not the last one."""
+    """``{"n_timesteps": ..., "hyperparameters": {...}, "select_every": K, "rules": {...}}``: train
+    HI from a newly bundled teacher; with ``select_every``, the best of its checkpoints every K steps
+    (on ``eval_episodes``) gets the final evaluation, not the last one; with ``rules`` (name ->
+    HI inference settings, e.g. ``{n_candidates: 1}``), each checkpoint is measured under each, and
+    the best rule becomes the bundled file's own."""
 
     @property
     def name(self) -> str:
@@ -182,7 +185,9 @@ def load_campaign(
     return Campaign(name, tuple(runs), folder, curves_dir or zoo_folder() / "curves")
 
 
-HABIT_KEYS = ("n_timesteps", "hyperparameters", "select_every")
+HABIT_KEYS = ("n_timesteps", "hyperparameters", "select_every", "rules")
+HABIT_RULE = "habit"
+"""The name of a habit's one decision rule when its campaign entry lists none: the file's own settings."""
 
 
 def _check_settings(path: Path, run: CampaignRun) -> None:
@@ -199,6 +204,18 @@ def _check_settings(path: Path, run: CampaignRun) -> None:
             raise ValueError(f"{where} habit: select_every must be a positive number of steps, got {every!r}")
         habit_hp = run.habit.get("hyperparameters") or {}
         check_keys(habit_hp, algorithm_class("hi").config_class.accepted_names(), f"{where} habit hyperparameters")
+        rules = run.habit.get("rules")
+        if rules is not None and (not isinstance(rules, dict) or not rules):
+            raise ValueError(f"{where} habit: rules must map names to inference settings, got {rules!r}")
+        habit_settings = algorithm_class("hi").sampler_class.names()
+        for rule, settings in habit_rules(run).items():
+            check_keys(settings, habit_settings, f"{where} habit rule {rule!r}", "inference setting")
+
+
+def habit_rules(run: CampaignRun) -> dict[str, dict[str, Any]]:
+    """The habit's decision rules (name -> HI inference settings); one, the file's own, by default."""
+    rules = (run.habit or {}).get("rules") or {HABIT_RULE: {}}
+    return {name: dict(settings or {}) for name, settings in rules.items()}
 
 
 # ---- the curve ---------------------------------------------------------------------------
@@ -737,8 +754,8 @@ def habit_entry(run: CampaignRun) -> str:
 
 
 def habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None] = print) -> dict[str, Any]:
-    """Train HI (the campaign's habit recipe) from ``run``'s bundled teacher; bundle it when it beats
-    the bundled habit. Returns ``{"final": eval row, "bundled": bool}``."""
+    """Train HI (the campaign's habit recipe) from ``run``'s bundled teacher; bundle it, under its
+    best rule, when it beats the bundled habit. Returns ``{"final": eval row, "rule": name, "bundled": bool}``."""
     if run.habit is None:
         raise ValueError(f"{run.name} has no habit in the campaign file (its 'habit' key is null)")
     entry = load_registry().get(run.name)
@@ -747,6 +764,7 @@ def habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None]
     habit = dict(run.habit)
     teacher = str(resolve(run.name))
     every = habit.get("select_every")
+    rules = habit_rules(run)
     started = time.perf_counter()
     final = train(
         TrainRequest(
@@ -762,19 +780,23 @@ def habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None]
     )
     seconds = time.perf_counter() - started
     name = habit_entry(run)
-    chosen = _select_habit(campaign, run, final, every, report) if every else final
-    row = _evaluate(campaign, chosen, run, {}, run.final_episodes)
+    if every or len(rules) > 1:
+        chosen, rule_name = _select_habit(campaign, run, final, every, rules, report)
+    else:
+        chosen, rule_name = final, next(iter(rules))
+    row = _evaluate(campaign, chosen, run, rules[rule_name], run.final_episodes)
     entry = load_registry()[name]
     bundled = beats(row, entry.results if entry.status == "bundled" else None)
     if bundled:
         header = read_header(chosen)
-        budget = _budget("hi", run.task, header.num_timesteps, "cpu") | {"teacher": run.name}
+        budget = _budget("hi", run.task, header.num_timesteps, "cpu") | {"teacher": run.name, "rule": rule_name}
         budget["hyperparameters"] = _recipe("hi", header.hyperparameters)
         budget["train_wall_time_s"] = round(seconds, 1)  # labeling included
-        bundle_for_inference(name, chosen, registry_results(row), budget)
+        bundle_for_inference(name, chosen, registry_results(row), budget, settings=rules[rule_name])
         _write_eval_records(campaign, run, name, resolve(name), row, report)
-    report(f"{name}: {row.get('normalized_score', float('nan')):.1f} ({'bundled' if bundled else 'not bundled'})")
-    return {"final": row, "bundled": bundled}
+    shown = f"{row.get('normalized_score', float('nan')):.1f} [{rule_name}]"
+    report(f"{name}: {shown} ({'bundled' if bundled else 'not bundled'})")
+    return {"final": row, "rule": rule_name, "bundled": bundled}
 
 
 def _score(point: dict[str, Any]) -> float:
@@ -787,22 +809,32 @@ def habit_curve_path(campaign: Campaign, run: CampaignRun) -> Path:
     return campaign.curves_dir / f"{habit_entry(run)}.csv"
 
 
-def _select_habit(campaign: Campaign, run: CampaignRun, final: Path, every: int, report: Callable[[str], None]) -> Path:
-    """The habit's checkpoint for the final evaluation: its checkpoints every ``every`` steps and its
-    final model, each evaluated on ``eval_episodes`` episodes, and the best (the later on a tie).
-    A habit's score moves a lot from checkpoint to checkpoint, so the last one is a poor default.
-    Their points replace the habit's curve (that of the teacher habitized before)."""
+def _select_habit(
+    campaign: Campaign,
+    run: CampaignRun,
+    final: Path,
+    every: int | None,
+    rules: dict[str, dict[str, Any]],
+    report: Callable[[str], None],
+) -> tuple[Path, str]:
+    """The habit's checkpoint and rule for the final evaluation: its checkpoints every ``every``
+    steps (None: the final model alone) and its final model, each evaluated under each rule on
+    ``eval_episodes`` episodes, and the best pair (the later step on a tie). A habit's score moves a
+    lot from checkpoint to checkpoint, so the last one is a poor default; and a habit's latent
+    critic chooses as well as its teacher's critic does, so N=1 may beat it. Their points replace
+    the habit's curve (that of the teacher habitized before)."""
     files = {checkpoint_step(p): p for p in (final.parent / "checkpoints").glob("step_*.zip")}
-    files = {step: path for step, path in files.items() if step % every == 0}
+    files = {step: path for step, path in files.items() if every and step % every == 0}
     files[read_header(final).num_timesteps] = final
     points = []
     for step in sorted(files):
-        row = _evaluate(campaign, files[step], run, {}, run.eval_episodes)
-        points.append(_curve_point(step, "habit", row, int(row["episodes"]), 0.0))
-        report(f"{habit_entry(run)} step {step}: {row.get('normalized_score', float('nan')):.1f}")
+        for rule_name, rule in rules.items():
+            row = _evaluate(campaign, files[step], run, rule, run.eval_episodes)
+            points.append(_curve_point(step, rule_name, row, int(row["episodes"]), 0.0))
+            report(f"{habit_entry(run)} step {step} [{rule_name}]: {row.get('normalized_score', float('nan')):.1f}")
     write_curve(habit_curve_path(campaign, run), points)
     best = max(points, key=lambda p: (_score(p), p["step"]))
-    return files[best["step"]]
+    return files[best["step"]], str(best["rule"])
 
 
 # ---- many runs ---------------------------------------------------------------------------

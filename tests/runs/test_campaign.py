@@ -17,6 +17,7 @@ import pytest
 import yaml
 
 from habi_zoo import DQL
+from habi_zoo.algos import load_model
 from habi_zoo.registry import load_registry, save_registry, sha256_file
 from habi_zoo.resources import checkpoints_file
 from habi_zoo.runs.campaign import Campaign, CampaignRun, beats, load_campaign, read_curve, stop_reason
@@ -468,6 +469,35 @@ def test_a_habit_with_select_every_bundles_its_best_checkpoint_and_writes_its_cu
     ]
 
 
+def test_a_habit_with_rules_bundles_its_best_rule_as_the_file_s_own(
+    umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from habi_zoo import HI
+    from habi_zoo.runs import campaign as campaigns
+
+    rules = {"critic": {}, "prior": {"n_candidates": 1}}
+    habit = {"n_timesteps": 20, "rules": rules, "hyperparameters": {"max_states": 64, "batch_size": 32}}
+    registry, campaign, run = _habit_run(tmp_path, monkeypatch, habit)
+    finals: list[int] = []
+    evaluate = campaigns._evaluate
+
+    def scored(campaign: Any, model_path: Path, run: CampaignRun, rule: Any, episodes: int) -> dict[str, Any]:
+        if episodes == run.final_episodes:  # the final evaluation is real
+            finals.append(load_model(str(model_path), **rule).n_candidates)
+            return evaluate(campaign, model_path, run, rule, episodes)
+        score = 7.0 if rule == rules["prior"] else 3.0  # the habit's critic chooses worse than its prior
+        return {"episodes": episodes, "normalized_score": score, "normalized_score_se": 1.0, "mean_return": score}
+
+    monkeypatch.setattr(campaigns, "_evaluate", scored)
+    reports: list[str] = []
+    outcome = campaigns.habitize(campaign, run, reports.append)
+    assert outcome["bundled"] and outcome["rule"] == "prior" and finals == [1], reports
+    assert HI.load(tmp_path / "zoo" / "hi-dql-maze2d-umaze.zip").n_candidates == 1  # predict() decides by it
+    assert load_registry(registry)["hi-dql-maze2d-umaze"].budget["rule"] == "prior"  # type: ignore[index]
+    curve = read_curve(tmp_path / "zoo" / "curves" / "hi-dql-maze2d-umaze.csv")
+    assert [(p["step"], p["rule"], p["normalized_score"]) for p in curve] == [(20, "critic", 3.0), (20, "prior", 7.0)]
+
+
 def test_stop_rules_and_the_bundle_margin() -> None:
     run = CampaignRun("dql", "hopper-medium", step_cap=100, target=80.0, eval_every=10, min_steps=30)
 
@@ -536,6 +566,8 @@ def test_a_campaign_file_with_a_typo_is_refused(tmp_path: Path) -> None:
         ({"habit": {"n_steps": 10}}, "habit: unknown key 'n_steps'.*n_timesteps"),
         ({"habit": {"hyperparameters": {"latnt_dim": 8}}}, "habit hyperparameters: .*'latnt_dim'.*latent_dim"),
         ({"habit": {"select_every": 0}}, "habit: select_every must be a positive number of steps, got 0"),
+        ({"habit": {"rules": {"one": {"n_candidate": 1}}}}, "habit rule 'one': unknown inference setting"),
+        ({"habit": {"rules": []}}, "habit: rules must map names to inference settings"),
     ],
 )
 def test_a_setting_the_run_cannot_take_is_refused_when_the_campaign_loads(

@@ -320,3 +320,19 @@ def test_the_bundle_command_records_its_evaluations_beside_the_bundled_file(
     assert (tmp_path / "zoo" / "evals" / f"{NAME}.json").is_file()  # beside the registry in use
     results = load_registry(registry)[NAME].results
     assert results is not None and results["normalized_score"] == 12.5 and results["n1"]["normalized_score"] == 9.5
+
+
+def test_the_bundle_command_saves_a_decision_rule_as_the_file_s_own(
+    umaze_small: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from habi_zoo.cli.zoo import bundle_main
+
+    registry = tmp_path / "checkpoints.yaml"
+    shutil.copy(checkpoints_file(), registry)
+    monkeypatch.setenv("HABI_ZOO_REGISTRY", str(registry))
+    DQL("MlpPolicy", "maze2d-umaze", seed=0, **TINY).learn(5, log_interval=0).save(tmp_path / "run.zip")
+    assert bundle_main([NAME, str(tmp_path / "run.zip"), "--sampler", "n_candidates=1", "inference_actor=ema"]) == 0
+    bundled = DQL.load(tmp_path / "zoo" / f"{NAME}.zip")
+    assert (bundled.n_candidates, bundled.inference_actor) == (1, "ema")  # predict() decides by the rule
+    assert bundle_main([NAME, str(tmp_path / "run.zip"), "--sampler", "n_candidate=1"]) == 2
+    assert "n_candidates" in capsys.readouterr().err  # the error names the valid keys

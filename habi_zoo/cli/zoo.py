@@ -138,6 +138,13 @@ def bundle_main(argv: Sequence[str] | None = None) -> int:
         "--extra-eval", nargs="*", default=[], metavar="LABEL=JSON", help="more results, e.g. n1=x.json"
     )
     parser.add_argument("--budget", nargs="*", default=[], metavar="KEY=VALUE", help="training budget facts")
+    parser.add_argument(
+        "--sampler",
+        nargs="*",
+        default=[],
+        metavar="KEY=VALUE",
+        help="inference settings the bundled file keeps as its own (its decision rule), e.g. n_candidates=1",
+    )
     parser.add_argument("--note", help="a sentence stored with the results")
     args = parser.parse_args(argv)
 
@@ -159,12 +166,15 @@ def bundle_main(argv: Sequence[str] | None = None) -> int:
         if args.note:
             results = (results or {}) | {"note": args.note}
         if args.file is None:
-            if results is None or args.budget:
-                parser.error("without FILE, give --eval (the bundled file's new results) and no --budget")
+            if results is None or args.budget or args.sampler:
+                parser.error("without FILE, give --eval (the bundled file's new results) and no --budget or --sampler")
             record_results(args.name, results)
             print(f"recorded new results of {args.name}")
         else:
-            entry = bundle_for_inference(args.name, args.file, results, parse_overrides(args.budget) or None)
+            settings = parse_overrides(args.sampler)
+            entry = bundle_for_inference(
+                args.name, args.file, results, parse_overrides(args.budget) or None, settings=settings
+            )
             print(f"bundled {args.name}: {entry.bundled_path} (sha256 {entry.sha256})")
         for variant, row in records.items():
             print(f"recorded {write_eval_record(args.name, row, variant)}")

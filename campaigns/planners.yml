@@ -10,7 +10,11 @@ defaults:
   final_episodes: 100
   eval_envs: 10
   plateau_evals: 3
-  habit: {n_timesteps: 20000}
+  # Each habit checkpoint is measured with its latent critic choosing among 5 prior samples (the
+  # paper's HI) and with one prior sample; the better rule is bundled as the file's own. The old
+  # hi-maze2d-large scored 25.7 with N=5 and 37.0 with N=1 (100 episodes), the kitchen habit 78.5
+  # and 13.0 (docs/results.md).
+  habit: {n_timesteps: 20000, rules: &habit_rules {critic-5: {n_candidates: 5}, prior-1: {n_candidates: 1}}}
 runs:
   - {algo: dv, task: maze2d-medium, step_cap: 100000, eval_every: 10000, save_every: 2000, min_steps: 50000, target: 80}
   - {algo: dv, task: maze2d-large, step_cap: 100000, eval_every: 10000, save_every: 2000, min_steps: 50000, target: 80}
@@ -35,6 +39,7 @@ runs:
     # 256-wide habit scored 15.1 against 4.3 for argmax labels, docs/results.md)
     habit:
       n_timesteps: 20000
+      rules: *habit_rules
       hyperparameters: &dql_habit {max_states: 100000, label_candidates: 50, label_stored: 20, visit_rounds: 0, latent_dim: 128, hidden_size: 128, label_target: rule}
   - {<<: *dql_maze, task: maze2d-large}
   - {<<: *dql_maze, task: maze2d-umaze}
@@ -57,6 +62,7 @@ runs:
     habit:
       n_timesteps: 100000
       select_every: 20000
+      rules: *habit_rules
       hyperparameters: {<<: *dql_habit, max_states: null, label_candidates: 1, label_stored: 1, label_target: best, decoder_layers: 2}
   - <<: *dql_kitchen
     task: kitchen-mixed-scripted

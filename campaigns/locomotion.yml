@@ -37,10 +37,18 @@ runs:
       ema-argmax: {inference_actor: ema, selection: argmax}
       online-softmax: {inference_actor: online, selection: softmax}
       ema-single: {inference_actor: ema, n_candidates: 1}
-    # its habit of the 50,000-step teacher: 10.4 / 25.3 (N=5 / N=1, 100 episodes) with the one-layer
-    # decoder, 16.4 / 39.9 (20 episodes) with two (docs/results.md)
-    habit: {hyperparameters: {decoder_layers: 2}}
+    # Its habit: a decoder of two hidden layers, 80,000 steps, the best of every 20,000 under two
+    # rules, the paper's N=5 and one prior sample. The latent critic learns its teacher's values,
+    # which choose badly here; of the 75,000-step teacher (77.5 by one sample) the habit scored 33.4
+    # / 50.8 (N=5 / N=1, 100 episodes) at 20,000 steps and 32.7 / 79.5 (20 episodes) at 60,000
+    # (docs/results.md).
+    habit: &medium_expert_habit
+      n_timesteps: 80000
+      select_every: 20000
+      rules: {critic-5: {n_candidates: 5}, prior-1: {n_candidates: 1}}
+      hyperparameters: {decoder_layers: 2}
   - {task: hopper-medium-replay, target: 82, paper: 102.2}
   - {task: hopper-medium-expert, target: 89, paper: 111.4}
   - {task: walker2d-medium-replay, target: 81, paper: 101.2}
-  - {task: walker2d-medium-expert, target: 89, paper: 111.7, rules: *medium_expert_rules}
+  # the other medium-expert mixture takes halfcheetah's rules and habit on that evidence
+  - {task: walker2d-medium-expert, target: 89, paper: 111.7, rules: *medium_expert_rules, habit: *medium_expert_habit}

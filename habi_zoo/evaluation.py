@@ -88,9 +88,15 @@ def paper_scores(task: str, episode_rewards: list[Any]) -> np.ndarray | None:
 T = TypeVar("T")
 
 EPISODE_NOISE = "episode streams: NoiseStreams.for_episodes(seed + i)"
-EVAL_VARIANTS: dict[str, tuple[dict[str, Any], bool]] = {"-n1": ({"n_candidates": 1}, True), "-stochastic": ({}, False)}
+EVAL_VARIANTS: dict[str, tuple[dict[str, Any], bool]] = {
+    "-n1": ({"n_candidates": 1}, True),
+    "-n5": ({"n_candidates": 5}, True),
+    "-stochastic": ({}, False),
+}
 """The evaluation records kept beside a bundled checkpoint's main one (``zoo/evals/<name>.json``):
-suffix -> (sampler overrides, deterministic). ``-n1``: one candidate; ``-stochastic``: sampled."""
+suffix -> (sampler overrides, deterministic). ``-n1``: one candidate; ``-n5``: five, the paper's HI,
+kept beside a habit that decides by another rule; ``-stochastic``: sampled. A bundled file's
+variants are measured again on the file that replaces it."""
 """How a deterministic evaluation draws its noise (recorded in every eval row)."""
 
 

@@ -766,6 +766,7 @@ def habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None]
     every = habit.get("select_every")
     rules = habit_rules(run)
     started = time.perf_counter()
+    report(f"{habit_entry(run)}: labels on {ensure_dataset(run.task, progress=False)}")  # a fresh machine generates it
     final = train(
         TrainRequest(
             "hi",

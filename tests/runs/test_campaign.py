@@ -489,9 +489,17 @@ def test_a_habit_with_rules_bundles_its_best_rule_as_the_file_s_own(
         return {"episodes": episodes, "normalized_score": score, "normalized_score_se": 1.0, "mean_return": score}
 
     monkeypatch.setattr(campaigns, "_evaluate", scored)
+    ensured: list[str] = []  # a fresh machine generates the data the habit's labels need
+    ensure = campaigns.ensure_dataset
+
+    def ensure_and_record(task: str, progress: bool) -> str:
+        ensured.append(task)
+        return ensure(task, progress)
+
+    monkeypatch.setattr(campaigns, "ensure_dataset", ensure_and_record)
     reports: list[str] = []
     outcome = campaigns.habitize(campaign, run, reports.append)
-    assert outcome["bundled"] and outcome["rule"] == "prior" and finals == [1], reports
+    assert outcome["bundled"] and outcome["rule"] == "prior" and finals == [1] and ensured == [run.task], reports
     assert HI.load(tmp_path / "zoo" / "hi-dql-maze2d-umaze.zip").n_candidates == 1  # predict() decides by it
     assert load_registry(registry)["hi-dql-maze2d-umaze"].budget["rule"] == "prior"  # type: ignore[index]
     curve = read_curve(tmp_path / "zoo" / "curves" / "hi-dql-maze2d-umaze.csv")

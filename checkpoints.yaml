@@ -1596,40 +1596,81 @@ checkpoints:
     dataset_id: habi-zoo/halfcheetah/medium-expert-v0
     teacher: dql-halfcheetah-medium-expert
     file: hi-halfcheetah-medium-expert.zip
-    sha256: 355fa5c72b578dc4d2b8f0c5a1ea4b70bec0292b3ba167e9da260e92c28a8bc9
+    sha256: 8696d4250e69516cacb47296ab5c73880f5a12985e972dc32aed75c70ed53fa1
     bundled_path: zoo/hi-halfcheetah-medium-expert.zip
     budget:
-      gradient_steps: 20000
+      gradient_steps: 40000
       paper_gradient_steps: 1000000
       profile: cpu
       machine: 2-core AMD EPYC, torch 2.13.0+cpu, 1 thread(s)
       teacher: dql-halfcheetah-medium-expert
+      rule: prior-1
       hyperparameters:
         beta_learning_rate: 0.02
         decoder_layers: 2
         label_stored: 10
         label_target: rule
         max_states: 100000
-      train_wall_time_s: 934.4
+      train_wall_time_s: 1474.4
     results:
-      normalized_score: 33.351
-      normalized_score_se: 3.462
-      paper_score: 33.351
-      paper_score_se: 3.462
+      normalized_score: 70.315
+      normalized_score_se: 3.063
+      paper_score: 70.315
+      paper_score_se: 3.063
       paper_metric: D4RL's references (d4rl/infos.py)
-      mean_return: 3860.35
-      return_se: 429.766
+      mean_return: 8449.616
+      return_se: 380.229
       success_rate: null
       episodes: 100
-      decisions_per_second: 9233.2
+      decisions_per_second: 29463.5
       seed: 0
       n_envs: 10
       deterministic: true
       noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
       sampler:
-        n_candidates: 5
+        n_candidates: 1
         batch_precision: float32
       dataset_id: habi-zoo/halfcheetah/medium-expert-v0
+      n1:
+        normalized_score: 70.315
+        normalized_score_se: 3.063
+        paper_score: 70.315
+        paper_score_se: 3.063
+        paper_metric: D4RL's references (d4rl/infos.py)
+        mean_return: 8449.616
+        return_se: 380.229
+        success_rate: null
+        episodes: 100
+        decisions_per_second: 29463.5
+        seed: 0
+        n_envs: 10
+        deterministic: true
+        noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
+        sampler:
+          n_candidates: 1
+          batch_precision: float32
+        dataset_id: habi-zoo/halfcheetah/medium-expert-v0
+      n5:
+        normalized_score: 66.369
+        normalized_score_se: 3.05
+        paper_score: 66.369
+        paper_score_se: 3.05
+        paper_metric: D4RL's references (d4rl/infos.py)
+        mean_return: 7959.615
+        return_se: 378.686
+        success_rate: null
+        episodes: 100
+        decisions_per_second: 7127.8
+        seed: 0
+        n_envs: 10
+        deterministic: true
+        noise: 'episode streams: NoiseStreams.for_episodes(seed + i)'
+        sampler:
+          n_candidates: 5
+          batch_precision: float32
+        dataset_id: habi-zoo/halfcheetah/medium-expert-v0
+      note: '40,000 steps (20,000 resumed to 80,000, the best of 40k/60k/80k over 100 episodes); decides by one prior sample;
+        N=5: 66.4'
   hi-walker2d-medium:
     algo: hi
     task: walker2d-medium

@@ -38,13 +38,14 @@ runs:
       online-softmax: {inference_actor: online, selection: softmax}
       ema-single: {inference_actor: ema, n_candidates: 1}
     # Its habit: a decoder of two hidden layers, 80,000 steps, the best of every 20,000 under two
-    # rules, the paper's N=5 and one prior sample. The latent critic learns its teacher's values,
-    # which choose badly here; of the 75,000-step teacher (77.5 by one sample) the habit scored 33.4
-    # / 50.8 (N=5 / N=1, 100 episodes) at 20,000 steps and 32.7 / 79.5 (20 episodes) at 60,000
-    # (docs/results.md).
+    # rules, the paper's N=5 and one prior sample, on 50 episodes. The latent critic learns its
+    # teacher's values, which choose badly here; of the 75,000-step teacher (77.5 by one sample) the
+    # habit scored 33.4 / 50.8 (N=5 / N=1, 100 episodes) at 20,000 steps, 66.4 / 70.3 at 40,000;
+    # twenty episodes ranked the checkpoints badly (79.5 at 60,000 was 63.5 over 100; docs/results.md).
     habit: &medium_expert_habit
       n_timesteps: 80000
       select_every: 20000
+      select_episodes: 50
       rules: {critic-5: {n_candidates: 5}, prior-1: {n_candidates: 1}}
       hyperparameters: {decoder_layers: 2}
   - {task: hopper-medium-replay, target: 82, paper: 102.2}

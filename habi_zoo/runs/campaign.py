@@ -115,11 +115,12 @@ class CampaignRun:
     hyperparameters: dict[str, Any] = field(default_factory=dict)
     """Overrides of the CPU profile, for a run started from scratch."""
     habit: dict[str, Any] | None = None
-    """``{"n_timesteps": ..., "hyperparameters": {...}, "select_every": K, "rules": {...}}``: train
-    HI from a newly bundled teacher; with ``select_every``, the best of its checkpoints every K steps
-    (on ``eval_episodes``) gets the final evaluation, not the last one; with ``rules`` (name ->
-    HI inference settings, e.g. ``{n_candidates: 1}``), each checkpoint is measured under each, and
-    the best rule becomes the bundled file's own."""
+    """``{"n_timesteps": ..., "hyperparameters": {...}, "select_every": K, "rules": {...},
+    "select_episodes": E}``: train HI from a newly bundled teacher; with ``select_every``, the best
+    of its checkpoints every K steps (on E episodes, default ``eval_episodes``) gets the final
+    evaluation, not the last one; with ``rules`` (name -> HI inference settings, e.g.
+    ``{n_candidates: 1}``), each checkpoint is measured under each, and the best rule becomes the
+    bundled file's own."""
 
     @property
     def name(self) -> str:
@@ -185,7 +186,7 @@ def load_campaign(
     return Campaign(name, tuple(runs), folder, curves_dir or zoo_folder() / "curves")
 
 
-HABIT_KEYS = ("n_timesteps", "hyperparameters", "select_every", "rules")
+HABIT_KEYS = ("n_timesteps", "hyperparameters", "select_every", "select_episodes", "rules")
 HABIT_RULE = "habit"
 """The name of a habit's one decision rule when its campaign entry lists none: the file's own settings."""
 
@@ -199,9 +200,10 @@ def _check_settings(path: Path, run: CampaignRun) -> None:
         check_keys(settings or {}, algo.sampler_class.names(), f"{where} rule {rule!r}", "inference setting")
     if run.habit is not None:
         check_keys(run.habit, list(HABIT_KEYS), f"{where} habit", "key")
-        every = run.habit.get("select_every")
-        if every is not None and (not isinstance(every, int) or isinstance(every, bool) or every < 1):
-            raise ValueError(f"{where} habit: select_every must be a positive number of steps, got {every!r}")
+        for key, unit in (("select_every", "steps"), ("select_episodes", "episodes")):
+            value = run.habit.get(key)
+            if value is not None and (not isinstance(value, int) or isinstance(value, bool) or value < 1):
+                raise ValueError(f"{where} habit: {key} must be a positive number of {unit}, got {value!r}")
         habit_hp = run.habit.get("hyperparameters") or {}
         check_keys(habit_hp, algorithm_class("hi").config_class.accepted_names(), f"{where} habit hyperparameters")
         rules = run.habit.get("rules")
@@ -819,18 +821,19 @@ def _select_habit(
     report: Callable[[str], None],
 ) -> tuple[Path, str]:
     """The habit's checkpoint and rule for the final evaluation: its checkpoints every ``every``
-    steps (None: the final model alone) and its final model, each evaluated under each rule on
-    ``eval_episodes`` episodes, and the best pair (the later step on a tie). A habit's score moves a
+    steps (None: the final model alone) and its final model, each evaluated under each rule on the
+    habit's ``select_episodes`` (default ``eval_episodes``), and the best pair (the later step on a tie). A habit's score moves a
     lot from checkpoint to checkpoint, so the last one is a poor default; and a habit's latent
     critic chooses as well as its teacher's critic does, so N=1 may beat it. Their points replace
     the habit's curve (that of the teacher habitized before)."""
     files = {checkpoint_step(p): p for p in (final.parent / "checkpoints").glob("step_*.zip")}
     files = {step: path for step, path in files.items() if every and step % every == 0}
     files[read_header(final).num_timesteps] = final
+    episodes = (run.habit or {}).get("select_episodes") or run.eval_episodes
     points = []
     for step in sorted(files):
         for rule_name, rule in rules.items():
-            row = _evaluate(campaign, files[step], run, rule, run.eval_episodes)
+            row = _evaluate(campaign, files[step], run, rule, episodes)
             points.append(_curve_point(step, rule_name, row, int(row["episodes"]), 0.0))
             report(f"{habit_entry(run)} step {step} [{rule_name}]: {row.get('normalized_score', float('nan')):.1f}")
     write_curve(habit_curve_path(campaign, run), points)

@@ -476,7 +476,7 @@ def test_a_habit_with_rules_bundles_its_best_rule_as_the_file_s_own(
     from habi_zoo.runs import campaign as campaigns
 
     rules = {"critic": {}, "prior": {"n_candidates": 1}}
-    habit = {"n_timesteps": 20, "rules": rules, "hyperparameters": {"max_states": 64, "batch_size": 32}}
+    habit = {"n_timesteps": 20, "rules": rules, "select_episodes": 3, "hyperparameters": {"max_states": 64, "batch_size": 32}}
     registry, campaign, run = _habit_run(tmp_path, monkeypatch, habit)
     finals: list[int] = []
     evaluate = campaigns._evaluate
@@ -503,7 +503,10 @@ def test_a_habit_with_rules_bundles_its_best_rule_as_the_file_s_own(
     assert HI.load(tmp_path / "zoo" / "hi-dql-maze2d-umaze.zip").n_candidates == 1  # predict() decides by it
     assert load_registry(registry)["hi-dql-maze2d-umaze"].budget["rule"] == "prior"  # type: ignore[index]
     curve = read_curve(tmp_path / "zoo" / "curves" / "hi-dql-maze2d-umaze.csv")
-    assert [(p["step"], p["rule"], p["normalized_score"]) for p in curve] == [(20, "critic", 3.0), (20, "prior", 7.0)]
+    assert [(p["step"], p["rule"], p["episodes"], p["normalized_score"]) for p in curve] == [
+        (20, "critic", 3, 3.0),  # select_episodes, not the curve's eval_episodes (2)
+        (20, "prior", 3, 7.0),
+    ]
 
 
 def test_stop_rules_and_the_bundle_margin() -> None:
@@ -576,6 +579,7 @@ def test_a_campaign_file_with_a_typo_is_refused(tmp_path: Path) -> None:
         ({"habit": {"select_every": 0}}, "habit: select_every must be a positive number of steps, got 0"),
         ({"habit": {"rules": {"one": {"n_candidate": 1}}}}, "habit rule 'one': unknown inference setting"),
         ({"habit": {"rules": []}}, "habit: rules must map names to inference settings"),
+        ({"habit": {"select_episodes": 0}}, "habit: select_episodes must be a positive number of episodes, got 0"),
     ],
 )
 def test_a_setting_the_run_cannot_take_is_refused_when_the_campaign_loads(

@@ -822,9 +822,10 @@ def _select_habit(
 ) -> tuple[Path, str]:
     """The habit's checkpoint and rule for the final evaluation: its checkpoints every ``every``
     steps (None: the final model alone) and its final model, each evaluated under each rule on the
-    habit's ``select_episodes`` (default ``eval_episodes``), and the best pair (the later step on a tie). A habit's score moves a
-    lot from checkpoint to checkpoint, so the last one is a poor default; and a habit's latent
-    critic chooses as well as its teacher's critic does, so N=1 may beat it. Their points replace
+    habit's ``select_episodes`` (default ``eval_episodes``), and the best pair (the later step on a
+    tie). A habit's score moves a lot from checkpoint to checkpoint, so the last one is a poor
+    default; and a habit's latent critic chooses as well as its teacher's critic does, so N=1 may
+    beat it. Their points replace
     the habit's curve (that of the teacher habitized before)."""
     files = {checkpoint_step(p): p for p in (final.parent / "checkpoints").glob("step_*.zip")}
     files = {step: path for step, path in files.items() if every and step % every == 0}

@@ -476,7 +476,8 @@ def test_a_habit_with_rules_bundles_its_best_rule_as_the_file_s_own(
     from habi_zoo.runs import campaign as campaigns
 
     rules = {"critic": {}, "prior": {"n_candidates": 1}}
-    habit = {"n_timesteps": 20, "rules": rules, "select_episodes": 3, "hyperparameters": {"max_states": 64, "batch_size": 32}}
+    tiny = {"max_states": 64, "batch_size": 32}
+    habit = {"n_timesteps": 20, "rules": rules, "select_episodes": 3, "hyperparameters": tiny}
     registry, campaign, run = _habit_run(tmp_path, monkeypatch, habit)
     finals: list[int] = []
     evaluate = campaigns._evaluate

@@ -767,8 +767,8 @@ def habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None]
     teacher = str(resolve(run.name))
     every = habit.get("select_every")
     rules = habit_rules(run)
-    started = time.perf_counter()
     report(f"{habit_entry(run)}: labels on {ensure_dataset(run.task, progress=False)}")  # a fresh machine generates it
+    started = time.perf_counter()
     final = train(
         TrainRequest(
             "hi",
@@ -825,8 +825,7 @@ def _select_habit(
     habit's ``select_episodes`` (default ``eval_episodes``), and the best pair (the later step on a
     tie). A habit's score moves a lot from checkpoint to checkpoint, so the last one is a poor
     default; and a habit's latent critic chooses as well as its teacher's critic does, so N=1 may
-    beat it. Their points replace
-    the habit's curve (that of the teacher habitized before)."""
+    beat it. Their points replace the habit's curve (that of the teacher habitized before)."""
     files = {checkpoint_step(p): p for p in (final.parent / "checkpoints").glob("step_*.zip")}
     files = {step: path for step, path in files.items() if every and step % every == 0}
     files[read_header(final).num_timesteps] = final

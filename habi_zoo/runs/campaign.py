@@ -767,7 +767,8 @@ def habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None]
     teacher = str(resolve(run.name))
     every = habit.get("select_every")
     rules = habit_rules(run)
-    report(f"{habit_entry(run)}: labels on {ensure_dataset(run.task, progress=False)}")  # a fresh machine generates it
+    name = habit_entry(run)
+    report(f"{name}: labels on {ensure_dataset(run.task, progress=False)}")  # a fresh machine generates it
     started = time.perf_counter()
     final = train(
         TrainRequest(
@@ -782,7 +783,6 @@ def habitize(campaign: Campaign, run: CampaignRun, report: Callable[[str], None]
         )
     )
     seconds = time.perf_counter() - started
-    name = habit_entry(run)
     if every or len(rules) > 1:
         chosen, rule_name = _select_habit(campaign, run, final, every, rules, report)
     else:
